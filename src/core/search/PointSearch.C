@@ -1,0 +1,151 @@
+/*---------------------------------------------------------------------------*\
+  rbfQuaternion: RBF/quaternion mesh motion for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "PointSearch.H"
+
+#include <nanoflann.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace
+{
+
+//- nanoflann dataset adaptor over a PointArray (must outlive the tree)
+struct CloudAdaptor
+{
+    const rbfq::PointArray& pts;
+
+    explicit CloudAdaptor(const rbfq::PointArray& p) : pts(p) {}
+
+    std::size_t kdtree_get_point_count() const
+    {
+        return static_cast<std::size_t>(pts.rows());
+    }
+
+    double kdtree_get_pt(const std::size_t i, const std::size_t d) const
+    {
+        return pts(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(d));
+    }
+
+    template<class BBox>
+    bool kdtree_get_bbox(BBox&) const
+    {
+        return false;
+    }
+};
+
+typedef nanoflann::KDTreeSingleIndexAdaptor
+<
+    nanoflann::L2_Simple_Adaptor<double, CloudAdaptor>,
+    CloudAdaptor,
+    3,
+    std::size_t
+> KdTree;
+
+#if NANOFLANN_VERSION >= 0x150
+typedef nanoflann::SearchParameters SearchParams;
+typedef std::vector<nanoflann::ResultItem<std::size_t, double>> RadiusMatches;
+#else
+typedef nanoflann::SearchParams SearchParams;
+typedef std::vector<std::pair<std::size_t, double>> RadiusMatches;
+#endif
+
+inline std::size_t matchIndex(const RadiusMatches::value_type& m)
+{
+    return m.first;
+}
+
+inline double matchDistSqr(const RadiusMatches::value_type& m)
+{
+    return m.second;
+}
+
+} // End anonymous namespace
+
+
+struct rbfq::PointSearch::Tree
+{
+    CloudAdaptor adaptor;
+    KdTree tree;
+
+    explicit Tree(const PointArray& pts)
+    :
+        adaptor(pts),
+        tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10))
+    {
+        tree.buildIndex();
+    }
+};
+
+
+rbfq::PointSearch::PointSearch(const PointArray& points)
+:
+    points_(points),
+    tree_()
+{
+    if (points_.rows() == 0)
+    {
+        throw InputError("points", "PointSearch: empty point cloud");
+    }
+    tree_.reset(new Tree(points_));
+}
+
+
+rbfq::PointSearch::~PointSearch()
+{}
+
+
+rbfq::PointSearch::Hit rbfq::PointSearch::nearest(const Vec3& x) const
+{
+    const double q[3] = {x[0], x[1], x[2]};
+
+    // Ask for two, so that an exact tie can be broken by index
+    const std::size_t k = std::min<std::size_t>(2, points_.rows());
+    std::size_t idx[2] = {0, 0};
+    double d2[2] = {0, 0};
+    nanoflann::KNNResultSet<double, std::size_t> result(k);
+    result.init(idx, d2);
+    tree_->tree.findNeighbors(result, q, SearchParams());
+
+    std::size_t best = idx[0];
+    if (k == 2 && d2[1] == d2[0] && idx[1] < idx[0])
+    {
+        best = idx[1];
+    }
+    return Hit(static_cast<int>(best), std::sqrt(d2[0]));
+}
+
+
+void rbfq::PointSearch::withinRadius
+(
+    const Vec3& x,
+    double r,
+    std::vector<Hit>& hits
+) const
+{
+    hits.clear();
+    const double q[3] = {x[0], x[1], x[2]};
+    RadiusMatches matches;
+    SearchParams params;
+    params.sorted = false;
+    // Tiny relative slack so that points exactly at distance r are kept
+    const double r2 = r*r*(1 + 1e-14);
+    tree_->tree.radiusSearch(q, r2, matches, params);
+
+    hits.reserve(matches.size());
+    for (const auto& m : matches)
+    {
+        hits.push_back
+        (
+            Hit(static_cast<int>(matchIndex(m)), std::sqrt(matchDistSqr(m)))
+        );
+    }
+    std::sort(hits.begin(), hits.end());
+}
+
+// ************************************************************************* //
