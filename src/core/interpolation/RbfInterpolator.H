@@ -1,0 +1,391 @@
+/*---------------------------------------------------------------------------*\
+  rbfQuaternion: RBF/quaternion mesh motion for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License version 3 or later.
+
+Class
+    rbfq::RbfInterpolator
+
+Description
+    Radial basis function interpolation of a vector field (e.g. boundary
+    displacements) given at N centres c_j:
+
+        f(x) = sum_j w_j phi(|x - c_j|)  [+ a + B x]
+
+    The system Phi W = D, Phi_ij = phi(|c_i - c_j|), is assembled from the
+    centres (reference positions) and factorized ONCE, in the constructor;
+    fit() then costs O(N^2) per call (one solve of three right-hand sides
+    and one residual check), so the same interpolator serves every time
+    step.  With the polynomial the system is the saddle point
+
+        [Phi  P] [W]   [D]
+        [P^T  0] [c] = [0]
+
+    solved, for positive definite kernels, through the Cholesky factor of
+    Phi and the small Schur complement S = P^T Phi^-1 P (factorized once
+    too), and for the conditionally positive definite kernels (multiquadric,
+    thinPlateSpline) by an LU factorization of the whole saddle matrix.
+    Those two kernels require the polynomial (InputError otherwise).
+
+    The polynomial is linear: 1 and the coordinates of the directions
+    switched on in polynomialDirections (switch off the empty direction of a
+    one-cell-thick 2D case, whose centres all have the same z: otherwise
+    P is rank deficient and the constructor throws InputError).  It is
+    internally expressed in coordinates centred and scaled on the centres'
+    bounding box, which does not change the interpolant.
+
+    Checks, all in the constructor unless stated:
+    - centres must be finite and distinct: two centres closer than 1e-12
+      times the bounding-box diagonal -> NumericalError naming both indices;
+    - a failed factorization, or a condition number estimate (1/rcond in
+      the 1-norm, Phi for Cholesky, the saddle matrix for LU) above
+      maxConditionNumber -> NumericalError naming the kernel, its
+      parameter, the estimate, the number of centres and the remedies;
+    - fit(): the relative residual |Phi W + P c - D| / |D| above 1e-6 ->
+      NumericalError (skipped when regularization > 0).  Up to two steps of
+      iterative refinement are made before judging it.
+
+    Regularization: regularization * max_ij |Phi_ij| is added to the
+    diagonal of Phi (so the value is relative to the largest entry of Phi,
+    which is phi(0) = 1 for every positive definite kernel of the library).
+    The condition number then stays below about N / regularization, but the
+    interpolant NO LONGER REPRODUCES THE CENTRE VALUES EXACTLY (it smooths
+    them, more so for larger values): switch it on knowingly, with a small
+    value such as 1e-8.  fitResidual() reports the misfit at the centres.
+
+    Evaluation is on the fly: nothing of size (evaluation points) x
+    (centres) is stored.  For a compact kernel whose support radius is less
+    than a fifth of the centres' bounding-box diagonal (and N >= 64) the
+    centres within the support are found with a k-d tree (PointSearch);
+    otherwise all centres are looped over with the batched kernel values.
+    RbfOptions::evaluation forces either way (for tests).
+
+    Not thread-safe for concurrent fit(); evaluate() is const and
+    reentrant.
+
+Usage
+    \verbatim
+    rbfq::RbfOptions opt;
+    opt.polynomial = true;
+    opt.polynomialDirections[2] = false;    // 2D case, empty z
+    std::shared_ptr<const rbfq::Kernel> k
+    (
+        rbfq::Kernel::New("WendlandC2", rbfq::KernelParameters(1, 11))
+    );
+    rbfq::RbfInterpolator rbf(centres0, k, opt);    // factorizes
+
+    // every time step:
+    rbf.fit(boundaryDisplacements);
+    rbf.evaluate(interiorPoints0, interiorDisplacements);
+    \endverbatim
+
+    \table
+        Property           | Description                     | Type | Reqd | Deflt
+        polynomial         | add the linear polynomial       | bool | no  | false
+        solver             | automatic, cholesky, indefinite | word | no  | automatic
+        regularization     | diagonal shift, rel. max Phi_ij | scalar | no | 0
+        maxConditionNumber | reject worse-conditioned systems | scalar | no | 1e12
+    \endtable
+
+SourceFiles
+    RbfInterpolator.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef rbfq_RbfInterpolator_H
+#define rbfq_RbfInterpolator_H
+
+#include "rbfqTypes.H"
+#include "Kernel.H"
+#include "LinearSystemSolver.H"
+#include "PointSearch.H"
+
+#include <Eigen/Cholesky>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace rbfq
+{
+
+//- Settings of an RbfInterpolator
+struct RbfOptions
+{
+    //- How to solve the system
+    enum Solver
+    {
+        automatic,      //!< cholesky for positive definite kernels, else LU
+        cholesky,       //!< Cholesky (+ Schur complement with polynomial)
+        indefinite      //!< LU with partial pivoting of the whole system
+    };
+
+    //- How to evaluate (only matters for compact kernels)
+    enum Evaluation
+    {
+        automaticEvaluation,    //!< k-d tree if the support is small
+        directEvaluation,       //!< loop over all centres
+        treeEvaluation          //!< k-d tree (compact kernels only)
+    };
+
+    //- Add the linear polynomial a + B x
+    bool polynomial;
+
+    //- Directions x, y, z that the polynomial's B x uses (switch off the
+    //  empty direction of a 2D case)
+    bool polynomialDirections[3];
+
+    //- Solver choice
+    Solver solver;
+
+    //- Diagonal shift, relative to max |Phi_ij| (0: none).  The interpolant
+    //  then no longer reproduces the centre values exactly.
+    double regularization;
+
+    //- Systems with a larger condition number estimate are rejected
+    double maxConditionNumber;
+
+    //- Evaluation choice
+    Evaluation evaluation;
+
+    //- Construct with the defaults: no polynomial (all directions on when
+    //  switched on), automatic solver, no regularization, 1e12
+    RbfOptions();
+
+    //- The solver names: automatic, cholesky, indefinite
+    static std::vector<std::string> solverNames();
+
+    //- Solver by name; InputError("solver") listing the names if unknown
+    static Solver solverFromName(const std::string& name);
+
+    //- Name of a solver choice
+    static std::string solverName(Solver s);
+};
+
+
+class RbfInterpolator
+{
+    // Private data
+
+        //- Centre positions (reference)
+        PointArray centres_;
+
+        //- The kernel
+        std::shared_ptr<const Kernel> kernel_;
+
+        //- The settings
+        RbfOptions options_;
+
+        //- Centre coordinates, one array per direction (vectorized loops)
+        Eigen::ArrayXd cx_, cy_, cz_;
+
+        //- Diagonal of the centres' bounding box
+        double diagonal_;
+
+        //- Polynomial: centre of the bounding box
+        Vec3 polyOrigin_;
+
+        //- Polynomial: 1/(half the largest extent)
+        double polyInvScale_;
+
+        //- Polynomial: amplitude of the basis (max |Phi_ij|)
+        double polyAmplitude_;
+
+        //- Polynomial: directions used by B x
+        std::vector<int> polyDirections_;
+
+        //- Number of polynomial terms (0 without polynomial)
+        int nPoly_;
+
+        //- Polynomial basis at the centres (N x nPoly)
+        Eigen::MatrixXd P_;
+
+        //- Added diagonal (absolute)
+        double shift_;
+
+        //- The factorized system (Phi, or the saddle matrix for LU)
+        std::unique_ptr<LinearSystemSolver> solver_;
+
+        //- Is solver_ the LU of the whole saddle system?
+        bool saddle_;
+
+        //- Cholesky path with polynomial: Phi^-1 P (N x nPoly)
+        Eigen::MatrixXd phiInvP_;
+
+        //- Cholesky path with polynomial: factor of S = P^T Phi^-1 P
+        Eigen::LLT<Eigen::MatrixXd> schur_;
+
+        //- Condition number estimate of the factorized matrix
+        double condition_;
+
+        //- k-d tree over the centres
+        std::unique_ptr<PointSearch> search_;
+
+        //- Evaluate with the tree?
+        bool useTree_;
+
+        //- Weights w_j (N x 3); zero until fit()
+        Eigen::MatrixXd weights_;
+
+        //- Polynomial coefficients (nPoly x 3), in the internal basis
+        Eigen::MatrixXd polyCoeffs_;
+
+        //- Relative misfit at the centres of the last fit
+        double residual_;
+
+
+    // Private Member Functions
+
+        //- Check the centres (finite, distinct) and set the bounding box
+        void checkCentres();
+
+        //- Check the options against the kernel
+        void checkOptions() const;
+
+        //- Set up the polynomial basis and check its rank
+        void setPolynomial();
+
+        //- Polynomial basis at x (nPoly_ values)
+        void polynomialBasis(const Vec3& x, double* b) const;
+
+        //- Assemble Phi (N x N)
+        Eigen::MatrixXd assemblePhi() const;
+
+        //- Assemble and factorize the system
+        void factorize();
+
+        //- The message for a failed or ill-conditioned factorization
+        std::string conditioningMessage(bool failed, double condition) const;
+
+        //- Smallest distance between two centres (brute force; messages)
+        double minimumSpacing() const;
+
+        //- Solve [Phi P; P^T 0] [W; C] = [F; G]
+        void solveSystem
+        (
+            const Eigen::MatrixXd& F,
+            const Eigen::MatrixXd& G,
+            Eigen::MatrixXd& W,
+            Eigen::MatrixXd& C
+        ) const;
+
+        //- [AW; AC] = [Phi P; P^T 0] [W; C] (Phi with the shift)
+        void applySystem
+        (
+            const Eigen::MatrixXd& W,
+            const Eigen::MatrixXd& C,
+            Eigen::MatrixXd& AW,
+            Eigen::MatrixXd& AC
+        ) const;
+
+        //- Evaluate at x with caller-provided work space
+        Vec3 evaluate
+        (
+            const Vec3& x,
+            Eigen::ArrayXd& r,
+            Eigen::ArrayXd& phi,
+            std::vector<PointSearch::Hit>& hits
+        ) const;
+
+
+public:
+
+    // Constructors
+
+        //- Assemble and factorize the system for the given centres
+        RbfInterpolator
+        (
+            const PointArray& centres,
+            std::shared_ptr<const Kernel> kernel,
+            const RbfOptions& options = RbfOptions()
+        );
+
+        RbfInterpolator(const RbfInterpolator&) = delete;
+        RbfInterpolator& operator=(const RbfInterpolator&) = delete;
+
+
+    //- Destructor
+    ~RbfInterpolator();
+
+
+    // Member Functions
+
+        //- Fit the values at the centres (N x 3): O(N^2), no
+        //  refactorization.  NumericalError if the residual is untrustworthy.
+        void fit(const PointArray& values);
+
+        //- The interpolant at x (zero before the first fit())
+        Vec3 evaluate(const Vec3& x) const;
+
+        //- The interpolant at every row of x; out is resized
+        void evaluate(const PointArray& x, PointArray& out) const;
+
+
+    // Access
+
+        //- Number of centres
+        int nCentres() const
+        {
+            return static_cast<int>(centres_.rows());
+        }
+
+        //- The centres
+        const PointArray& centres() const
+        {
+            return centres_;
+        }
+
+        //- The kernel
+        const Kernel& kernel() const
+        {
+            return *kernel_;
+        }
+
+        //- Condition number estimate (1-norm) of the factorized matrix:
+        //  Phi (Cholesky) or the saddle matrix (LU)
+        double conditionEstimate() const
+        {
+            return condition_;
+        }
+
+        //- The solver actually used, for the log
+        std::string solverName() const;
+
+        //- The settings
+        const RbfOptions& options() const
+        {
+            return options_;
+        }
+
+        //- Does evaluate() use the k-d tree?
+        bool usesTree() const
+        {
+            return useTree_;
+        }
+
+        //- Diagonal of the centres' bounding box
+        double boundingBoxDiagonal() const
+        {
+            return diagonal_;
+        }
+
+        //- Relative misfit |f(c_i) - d_i| / |d| of the last fit (round-off
+        //  unless regularization > 0)
+        double fitResidual() const
+        {
+            return residual_;
+        }
+
+        //- The weights w_j (N x 3)
+        const Eigen::MatrixXd& weights() const
+        {
+            return weights_;
+        }
+};
+
+} // End namespace rbfq
+
+#endif
+
+// ************************************************************************* //

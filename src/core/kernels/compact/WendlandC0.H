@@ -1,0 +1,84 @@
+/*---------------------------------------------------------------------------*\
+  rbfQuaternion: RBF/quaternion mesh motion for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License version 3 or later.
+
+Class
+    rbfq::kernels::WendlandC0
+
+Description
+    Compact kernel WendlandC0, xi = r/Rs, Rs = supportRadius:
+        phi = (1 - xi)^2  for xi < 1, 0 beyond.
+
+Usage
+    \verbatim
+    kernel          WendlandC0;
+    supportRadius   11;
+    \endverbatim
+
+SourceFiles
+    WendlandC0.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef rbfq_WendlandC0_H
+#define rbfq_WendlandC0_H
+
+#include "CompactKernel.H"
+
+#include <cmath>
+
+namespace rbfq
+{
+namespace kernels
+{
+
+class WendlandC0
+:
+    public CompactKernel
+{
+    // Private Member Functions
+
+        //- phi as a function of xi, for 0 <= xi < 1
+        inline double ofXi(double xi) const
+        {
+            const double t = 1 - xi;
+            return t*t;
+        }
+
+
+public:
+
+    //- The registered name
+    static std::string typeName()
+    {
+        return "WendlandC0";
+    }
+
+
+    // Constructors
+
+        //- Construct from the parameters (InputError if the one it reads is
+        //  invalid)
+        explicit WendlandC0(const KernelParameters& params);
+
+
+    // Member Functions
+
+        //- phi at distance r
+        double value(double r) const override;
+
+        //- The batched form (inlined loop)
+        void values(const double* r, double* phi, int n) const override;
+
+        //- "WendlandC0"
+        std::string name() const override;
+};
+
+} // End namespace kernels
+} // End namespace rbfq
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,629 @@
+/*---------------------------------------------------------------------------*\
+  rbfQuaternion: RBF/quaternion mesh motion for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "MeshQuality.H"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <string>
+#include <utility>
+
+namespace
+{
+
+//- Harmonic mean n / sum(1/f_k) of metrics, 0 once one of them is 0
+class HarmonicMean
+{
+    //- Sum of 1/f_k
+    double sumInverse_ = 0;
+
+    //- Number of values
+    int n_ = 0;
+
+    //- Whether a value was not positive
+    bool zero_ = false;
+
+public:
+
+    //- Add a value
+    void add(const double f)
+    {
+        ++n_;
+        if (f > 0)
+        {
+            sumInverse_ += 1/f;
+        }
+        else
+        {
+            zero_ = true;
+        }
+    }
+
+    //- The mean (0 without values)
+    double value() const
+    {
+        return (zero_ || n_ == 0) ? 0 : n_/sumInverse_;
+    }
+};
+
+
+//- Row i of the points as a vector
+inline rbfq::Vec3 point(const rbfq::MeshQuality::PointsRef& p, const int i)
+{
+    return p.row(i).transpose();
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void rbfq::MeshQuality::orientedFace
+(
+    const int encoded,
+    std::vector<int>& pts
+) const
+{
+    const int f = MeshConnectivity::faceIndex(encoded);
+    const int n = mesh_.faceSize(f);
+    const int* fp = mesh_.facePoints(f);
+    pts.resize(n);
+    if (MeshConnectivity::flipped(encoded))
+    {
+        // Same cycle backwards, starting at the same point
+        pts[0] = fp[0];
+        for (int i = 1; i < n; ++i)
+        {
+            pts[i] = fp[n - i];
+        }
+    }
+    else
+    {
+        std::copy(fp, fp + n, pts.begin());
+    }
+}
+
+
+int rbfq::MeshQuality::target(const int n12, const int n13, const int n23)
+{
+    const int code = 100*n12 + 10*n13 + n23;
+    for (std::size_t i = 0; i < targetCodes_.size(); ++i)
+    {
+        if (targetCodes_[i] == code)
+        {
+            return static_cast<int>(i);
+        }
+    }
+
+    KnuppMetrics::CornerTarget t;
+    if
+    (
+        !KnuppMetrics::cornerTarget
+        (
+            KnuppMetrics::regularPolygonAngle(n12),
+            KnuppMetrics::regularPolygonAngle(n13),
+            KnuppMetrics::regularPolygonAngle(n23),
+            t
+        )
+    )
+    {
+        return -1;
+    }
+    targets_.push_back(t);
+    targetCodes_.push_back(code);
+    return static_cast<int>(targets_.size()) - 1;
+}
+
+
+bool rbfq::MeshQuality::setCorners(const int c)
+{
+    // A point's place in one face: the face's size and the point's
+    // neighbours before and after it (outward order)
+    struct Incidence
+    {
+        int size;
+        int prev;
+        int next;
+    };
+
+    const int p0 = cellPointStart_[c];
+    const int nPts = cellPointStart_[c + 1] - p0;
+    const int* cp = cellPoints_.data() + p0;
+
+    std::vector<std::vector<Incidence>> inc(nPts);
+    std::vector<int> fp;
+
+    for (int i = 0; i < mesh_.cellSize(c); ++i)
+    {
+        orientedFace(mesh_.cellFace(c, i), fp);
+        const int n = static_cast<int>(fp.size());
+        if (n > 4)
+        {
+            return false;
+        }
+        for (int k = 0; k < n; ++k)
+        {
+            const int local =
+                static_cast<int>(std::lower_bound(cp, cp + nPts, fp[k]) - cp);
+            Incidence in;
+            in.size = n;
+            in.prev = fp[(k + n - 1) % n];
+            in.next = fp[(k + 1) % n];
+            inc[local].push_back(in);
+        }
+    }
+
+    std::vector<Corner> corners;
+    for (int local = 0; local < nPts; ++local)
+    {
+        const std::vector<Incidence>& in = inc[local];
+        if (in.size() != 3)
+        {
+            return false;
+        }
+        // Edges a, b of the first face; c the one edge not in it
+        const int a = in[0].prev;
+        const int b = in[0].next;
+        int e3 = -1;
+        int nAC = 0;
+        int nBC = 0;
+        for (int j = 1; j < 3; ++j)
+        {
+            const int u = in[j].prev;
+            const int w = in[j].next;
+            int other;
+            if (u == a || u == b)
+            {
+                other = w;
+            }
+            else if (w == a || w == b)
+            {
+                other = u;
+            }
+            else
+            {
+                return false;
+            }
+            if (other == a || other == b || (e3 != -1 && other != e3))
+            {
+                return false;
+            }
+            e3 = other;
+            if (u == a || w == a)
+            {
+                nAC = in[j].size;
+            }
+            else
+            {
+                nBC = in[j].size;
+            }
+        }
+        if (nAC == 0 || nBC == 0)
+        {
+            return false;
+        }
+        Corner k;
+        k.v = cp[local];
+        k.e[0] = a;
+        k.e[1] = b;
+        k.e[2] = e3;
+        k.target = target(in[0].size, nAC, nBC);
+        if (k.target < 0)
+        {
+            return false;
+        }
+        corners.push_back(k);
+    }
+
+    corners_.insert(corners_.end(), corners.begin(), corners.end());
+    return true;
+}
+
+
+void rbfq::MeshQuality::classify(const int c)
+{
+    const int pf = mesh_.planeFace(c);
+    if (pf >= 0)
+    {
+        const int n = mesh_.faceSize(pf);
+        kind_[c] =
+            n == 3 ? triangle2D : (n == 4 ? quadrilateral2D : polygon2D);
+        return;
+    }
+
+    const int nFaces = mesh_.cellSize(c);
+    const int nPts = cellPointStart_[c + 1] - cellPointStart_[c];
+
+    bool allTriangles = true;
+    for (int i = 0; i < nFaces; ++i)
+    {
+        const int f = MeshConnectivity::faceIndex(mesh_.cellFace(c, i));
+        allTriangles = allTriangles && mesh_.faceSize(f) == 3;
+    }
+
+    if (nFaces == 4 && nPts == 4 && allTriangles)
+    {
+        // Face 0 (a, b, c) is outward, so (a, c, b, d) is positive
+        std::vector<int> fp;
+        orientedFace(mesh_.cellFace(c, 0), fp);
+        const int* cp = cellPoints_.data() + cellPointStart_[c];
+        int d = -1;
+        for (int i = 0; i < 4; ++i)
+        {
+            if (std::find(fp.begin(), fp.end(), cp[i]) == fp.end())
+            {
+                d = cp[i];
+            }
+        }
+        Corner k;
+        k.v = fp[0];
+        k.e[0] = fp[2];
+        k.e[1] = fp[1];
+        k.e[2] = d;
+        k.target = -1;
+        corners_.push_back(k);
+        kind_[c] = tetrahedron;
+        return;
+    }
+
+    const std::size_t before = corners_.size();
+    if (setCorners(c))
+    {
+        kind_[c] = cornerCell;
+    }
+    else
+    {
+        corners_.resize(before);
+        kind_[c] = decomposedCell;
+    }
+}
+
+
+rbfq::Vec3 rbfq::MeshQuality::cellPointAverage
+(
+    const int c,
+    const PointsRef& points
+) const
+{
+    Vec3 s = Vec3::Zero();
+    const int b = cellPointStart_[c];
+    const int e = cellPointStart_[c + 1];
+    for (int i = b; i < e; ++i)
+    {
+        s += point(points, cellPoints_[i]);
+    }
+    return s/(e - b);
+}
+
+
+void rbfq::MeshQuality::measures
+(
+    const PointsRef& points,
+    std::vector<double>& m,
+    std::vector<Vec3>& faceCentres,
+    std::vector<Vec3>& faceAreas
+) const
+{
+    const int nFaces = mesh_.nFaces();
+    faceCentres.resize(nFaces);
+    faceAreas.resize(nFaces);
+
+    // Face centres and area vectors, as OpenFOAM's primitiveMesh makes
+    // them: exact for triangles; otherwise triangles fanned about the
+    // point average, centres weighted by the triangles' area magnitudes
+    for (int f = 0; f < nFaces; ++f)
+    {
+        const int n = mesh_.faceSize(f);
+        const int* fp = mesh_.facePoints(f);
+        if (n == 3)
+        {
+            const Vec3 a = point(points, fp[0]);
+            const Vec3 b = point(points, fp[1]);
+            const Vec3 c = point(points, fp[2]);
+            faceCentres[f] = (a + b + c)/3;
+            faceAreas[f] = 0.5*(b - a).cross(c - a);
+            continue;
+        }
+
+        Vec3 avg = Vec3::Zero();
+        for (int i = 0; i < n; ++i)
+        {
+            avg += point(points, fp[i]);
+        }
+        avg /= n;
+
+        Vec3 sumN = Vec3::Zero();
+        Vec3 sumAc = Vec3::Zero();
+        double sumA = 0;
+        for (int i = 0; i < n; ++i)
+        {
+            const Vec3 p = point(points, fp[i]);
+            const Vec3 q = point(points, fp[(i + 1) % n]);
+            const Vec3 nt = (q - p).cross(avg - p);
+            const double a = nt.norm();
+            sumN += nt;
+            sumA += a;
+            sumAc += a*(p + q + avg);
+        }
+        if (sumA < 1e-150)
+        {
+            faceCentres[f] = avg;
+            faceAreas[f] = Vec3::Zero();
+        }
+        else
+        {
+            faceCentres[f] = sumAc/(3*sumA);
+            faceAreas[f] = 0.5*sumN;
+        }
+    }
+
+    const int nCells = mesh_.nCells();
+    m.assign(nCells, 0.0);
+    for (int c = 0; c < nCells; ++c)
+    {
+        const int pf = mesh_.planeFace(c);
+        if (pf >= 0)
+        {
+            const Vec3 out = faceCentres[pf] - cellPointAverage(c, points);
+            const double len = out.norm();
+            m[c] = len > 0 ? faceAreas[pf].dot(out)/len : 0;
+            continue;
+        }
+
+        const int nf = mesh_.cellSize(c);
+        Vec3 cEst = Vec3::Zero();
+        for (int i = 0; i < nf; ++i)
+        {
+            cEst += faceCentres[MeshConnectivity::faceIndex(mesh_.cellFace(c, i))];
+        }
+        cEst /= nf;
+
+        double v3 = 0;
+        for (int i = 0; i < nf; ++i)
+        {
+            const int e = mesh_.cellFace(c, i);
+            const int f = MeshConnectivity::faceIndex(e);
+            const double pyr3 = faceAreas[f].dot(faceCentres[f] - cEst);
+            v3 += MeshConnectivity::flipped(e) ? -pyr3 : pyr3;
+        }
+        m[c] = v3/3;
+    }
+}
+
+
+double rbfq::MeshQuality::shape
+(
+    const int c,
+    const PointsRef& points,
+    const std::vector<Vec3>& faceCentres,
+    std::vector<int>& fp
+) const
+{
+    const CellKind k = kind(c);
+
+    if (k == triangle2D || k == quadrilateral2D || k == polygon2D)
+    {
+        const int pf = mesh_.planeFace(c);
+        const int n = mesh_.faceSize(pf);
+        const int* p = mesh_.facePoints(pf);
+        const Vec3 out = faceCentres[pf] - cellPointAverage(c, points);
+
+        if (k == triangle2D)
+        {
+            return KnuppMetrics::triangleShape
+            (
+                point(points, p[0]), point(points, p[1]), point(points, p[2]),
+                out
+            );
+        }
+
+        HarmonicMean h;
+        if (k == quadrilateral2D)
+        {
+            const double beta = KnuppMetrics::regularPolygonAngle(4);
+            for (int i = 0; i < n; ++i)
+            {
+                const Vec3 v = point(points, p[i]);
+                h.add
+                (
+                    KnuppMetrics::cornerShape2D
+                    (
+                        point(points, p[(i + 1) % n]) - v,
+                        point(points, p[(i + n - 1) % n]) - v,
+                        out,
+                        beta
+                    )
+                );
+            }
+            return h.value();
+        }
+
+        Vec3 avg = Vec3::Zero();
+        for (int i = 0; i < n; ++i)
+        {
+            avg += point(points, p[i]);
+        }
+        avg /= n;
+        for (int i = 0; i < n; ++i)
+        {
+            h.add
+            (
+                KnuppMetrics::triangleShape
+                (
+                    avg, point(points, p[i]), point(points, p[(i + 1) % n]),
+                    out
+                )
+            );
+        }
+        return h.value();
+    }
+
+    if (k == tetrahedron)
+    {
+        const Corner& t = corners_[cornerStart_[c]];
+        return KnuppMetrics::tetShape
+        (
+            point(points, t.v),
+            point(points, t.e[0]),
+            point(points, t.e[1]),
+            point(points, t.e[2])
+        );
+    }
+
+    HarmonicMean h;
+
+    if (k == cornerCell)
+    {
+        for (int i = cornerStart_[c]; i < cornerStart_[c + 1]; ++i)
+        {
+            const Corner& t = corners_[i];
+            const Vec3 v = point(points, t.v);
+            h.add
+            (
+                KnuppMetrics::cornerShape3D
+                (
+                    point(points, t.e[0]) - v,
+                    point(points, t.e[1]) - v,
+                    point(points, t.e[2]) - v,
+                    targets_[t.target]
+                )
+            );
+        }
+        return h.value();
+    }
+
+    // Decomposed: (cell average, edge, face average) tetrahedra
+    const Vec3 cc = cellPointAverage(c, points);
+    for (int i = 0; i < mesh_.cellSize(c); ++i)
+    {
+        orientedFace(mesh_.cellFace(c, i), fp);
+        const int n = static_cast<int>(fp.size());
+        Vec3 fc = Vec3::Zero();
+        for (int j = 0; j < n; ++j)
+        {
+            fc += point(points, fp[j]);
+        }
+        fc /= n;
+        for (int j = 0; j < n; ++j)
+        {
+            h.add
+            (
+                KnuppMetrics::tetShape
+                (
+                    cc, point(points, fp[j]), point(points, fp[(j + 1) % n]), fc
+                )
+            );
+        }
+    }
+    return h.value();
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+rbfq::MeshQuality::MeshQuality
+(
+    MeshConnectivity mesh,
+    const PointsRef& referencePoints
+)
+:
+    mesh_(std::move(mesh))
+{
+    const int nCells = mesh_.nCells();
+
+    // Distinct points of each cell, sorted
+    cellPointStart_.assign(nCells + 1, 0);
+    std::vector<int> pts;
+    for (int c = 0; c < nCells; ++c)
+    {
+        pts.clear();
+        for (int i = 0; i < mesh_.cellSize(c); ++i)
+        {
+            const int f = MeshConnectivity::faceIndex(mesh_.cellFace(c, i));
+            const int* fp = mesh_.facePoints(f);
+            pts.insert(pts.end(), fp, fp + mesh_.faceSize(f));
+        }
+        std::sort(pts.begin(), pts.end());
+        pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+        cellPoints_.insert(cellPoints_.end(), pts.begin(), pts.end());
+        cellPointStart_[c + 1] = static_cast<int>(cellPoints_.size());
+    }
+
+    kind_.assign(nCells, decomposedCell);
+    cornerStart_.assign(nCells + 1, 0);
+    for (int c = 0; c < nCells; ++c)
+    {
+        classify(c);
+        cornerStart_[c + 1] = static_cast<int>(corners_.size());
+    }
+
+    if (referencePoints.rows() != mesh_.nPoints())
+    {
+        throw InputError
+        (
+            "reference",
+            "reference mesh has " + std::to_string(referencePoints.rows())
+          + " points, the connectivity "
+          + std::to_string(mesh_.nPoints())
+        );
+    }
+    std::vector<Vec3> fc;
+    std::vector<Vec3> fa;
+    measures(referencePoints, referenceMeasure_, fc, fa);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void rbfq::MeshQuality::evaluate
+(
+    const PointsRef& points,
+    Values& values
+) const
+{
+    if (points.rows() != mesh_.nPoints())
+    {
+        throw InputError
+        (
+            "points",
+            "mesh has " + std::to_string(points.rows())
+          + " points, the connectivity " + std::to_string(mesh_.nPoints())
+        );
+    }
+
+    const int nCells = mesh_.nCells();
+    std::vector<Vec3> fc;
+    std::vector<Vec3> fa;
+    measures(points, values.measure, fc, fa);
+
+    values.size.assign(nCells, 0.0);
+    values.shape.assign(nCells, 0.0);
+    values.sizeShape.assign(nCells, 0.0);
+    values.inverted.assign(nCells, 0);
+    values.nInverted = 0;
+
+    std::vector<int> work;
+    for (int c = 0; c < nCells; ++c)
+    {
+        if (!(values.measure[c] > 0))
+        {
+            values.inverted[c] = 1;
+            ++values.nInverted;
+            continue;
+        }
+        const double fs =
+            KnuppMetrics::relativeSize(values.measure[c], referenceMeasure_[c]);
+        const double fh = shape(c, points, fc, work);
+        values.size[c] = fs;
+        values.shape[c] = fh;
+        values.sizeShape[c] = fs*fh;
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,57 @@
+/*---------------------------------------------------------------------------*\
+  rbfQuaternion: RBF/quaternion mesh motion for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "ExponentialWeight.H"
+
+#include <algorithm>
+#include <cmath>
+
+namespace
+{
+
+//- Factory for the registry
+std::unique_ptr<rbfq::Weight> makeExponentialWeight
+(
+    const rbfq::WeightParameters& p
+)
+{
+    return std::unique_ptr<rbfq::Weight>(new rbfq::ExponentialWeight(p));
+}
+
+//- Registration under "exponential"
+const rbfq::Weight::WeightRegistry::Registration addExponentialWeight
+(
+    "exponential",
+    &makeExponentialWeight
+);
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+rbfq::ExponentialWeight::ExponentialWeight(const WeightParameters& params)
+:
+    Weight(params),
+    eps_(checkShapeParameter(params, "exponential"))
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+std::string rbfq::ExponentialWeight::type() const
+{
+    return "exponential";
+}
+
+
+double rbfq::ExponentialWeight::value(double d) const
+{
+    return std::exp(-eps_*std::max(d, 0.0));
+}
+
+// ************************************************************************* //

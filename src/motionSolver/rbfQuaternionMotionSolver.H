@@ -1,0 +1,268 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | rbfQuaternion: RBF/quaternion mesh motion
+   \\    /   O peration     |
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of rbfQuaternion, an add-on library for OpenFOAM.
+
+    rbfQuaternion is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.  See <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::rbfQuaternionMotionSolver
+
+Group
+    grpMeshMotionSolvers
+
+Description
+    Mesh motion by radial-basis-function (RBF) interpolation of the boundary
+    displacement, optionally blended with the rigid motion (quaternion and
+    translation) of the closest boundary point: the "hybrid" method, in which
+    the quaternion motion rules near walls, so that boundary-layer cells keep
+    their shape, and the RBF far from them.
+
+    Every step:
+      - the motion of each moving patch is taken from its solid-body motion
+        function (given in this dictionary) or from its condition in
+        0/pointDisplacement (fixedValue, uniformFixedValue,
+        solidBodyMotionDisplacement, or one set by another library, e.g. a
+        fluid-structure coupling);
+      - from the reference and deformed area-weighted point normals (and, in
+        3D, the edges around each point), a quaternion and a translation are
+        built at every moving boundary point; static patches do not move;
+      - the RBF weights are fitted to the boundary displacements (one
+        factorization, done at set-up, reused every step) and every other
+        mesh point is moved by the RBF or the hybrid blend.
+
+    The centres are all points of the moving and static patches (gathered
+    over all processors, so that parallel runs give the serial result).
+    One-cell-thick 2D meshes (empty front and back) are handled in the
+    plane: the front and back points of a column get the same in-plane
+    displacement, rotations are about the plane's normal.
+
+    Computed from the reference mesh (points0) and the current boundary
+    motion: repeated steps never accumulate drift.
+
+Usage
+    In constant/dynamicMeshDict:
+    \verbatim
+    dynamicFvMesh       dynamicMotionSolverFvMesh;
+    motionSolverLibs    ("librbfQuaternion.so");
+    motionSolver        rbfQuaternion;
+
+    rbfQuaternionCoeffs
+    {
+        movingPatches
+        {
+            leaf
+            {
+                solidBodyMotionFunction rotatingMotion;
+                origin      (0 0 0);
+                axis        (0 0 1);
+                omega       0.0174532925199433;
+            }
+            flap    {}      // motion from 0/pointDisplacement
+        }
+        staticPatches       (outer);
+        method              hybrid;
+        kernel              WendlandC2;
+        supportRadius       11;
+        polynomial          false;
+        weight              Gaussian;
+        weightShapeParameter 1;
+    }
+    \endverbatim
+
+    Where:
+    \table
+        Property      | Description                         | Type | Reqd | Deflt
+        movingPatches | dictionary patch -> motion, or list of names (motion from pointDisplacement) | dict/wordList | yes |
+        staticPatches | patches that do not move            | wordList | no | all non-constraint patches not moving
+        method        | rbf or hybrid                       | word   | no  | hybrid
+        kernel        | RBF kernel (see below)              | word   | yes |
+        supportRadius | support radius of a compact kernel  | scalar | compact kernels |
+        shapeParameter| shape parameter of a global kernel  | scalar | global kernels |
+        polynomial    | add a linear polynomial to the RBF  | bool   | no  | false (true for multiquadric, thinPlateSpline)
+        solver        | automatic, cholesky or indefinite   | word   | no  | automatic
+        regularization| added to the RBF matrix's diagonal  | scalar | no  | 0
+        maxConditionNumber | largest accepted condition estimate | scalar | no | 1e12
+        weight        | hybrid weighting function           | word   | hybrid | Gaussian
+        weightShapeParameter | shape parameter of the weight | scalar | no | 1
+    \endtable
+
+    Kernels: global (shapeParameter): Gaussian, multiquadric,
+    inverseQuadratic, inverseMultiquadric, exponential, thinPlateSpline;
+    compact (supportRadius): WendlandC0, WendlandC2, WendlandC4, WendlandC6,
+    CTPSC0, CTPSC1, CTPSC2a, CTPSC2b.  Weights: Gaussian, exponential,
+    WendlandC0, WendlandC2 (the Wendland weights scale with the largest
+    wall distance of the mesh).  Unknown names, unknown keywords, unknown
+    patches and non-positive parameters stop with a FatalIOError; a singular
+    or ill-conditioned RBF system stops with the condition estimate and the
+    remedies, before the mesh moves.
+
+    Log: one line at set-up (centres, set-up time), one per step:
+    \verbatim
+    rbfQuaternion: step 12: solve 0.0021 s, evaluate 0.035 s, blend ...
+    \endverbatim
+
+SourceFiles
+    rbfQuaternionMotionSolver.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef rbfQuaternionMotionSolver_H
+#define rbfQuaternionMotionSolver_H
+
+#include "displacementMotionSolver.H"
+#include "solidBodyMotionFunction.H"
+#include "PtrList.H"
+#include "boolList.H"
+
+#include "MeshMotion.H"
+#include "BoundarySurface.H"
+
+#include <memory>
+#include <vector>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                  Class rbfQuaternionMotionSolver Declaration
+\*---------------------------------------------------------------------------*/
+
+class rbfQuaternionMotionSolver
+:
+    public displacementMotionSolver
+{
+    // Private Data
+
+        //- Where a centre comes from
+        struct CentreSource
+        {
+            //- Index into movingPatchIDs_, or -1 for a static patch point
+            int moving;
+
+            //- Index into that moving patch's merged surface
+            int point;
+        };
+
+        //- Moving patch ids
+        labelList movingPatchIDs_;
+
+        //- Solid-body motion per moving patch (unset: from pointDisplacement)
+        PtrList<solidBodyMotionFunction> patchMotions_;
+
+        //- Static patch ids
+        labelList staticPatchIDs_;
+
+        //- The empty direction of a 2D case, -1 in 3D
+        label emptyDir_;
+
+        //- Unit normal of the plane of a 2D case
+        rbfq::Vec3 planeNormal_;
+
+        //- Each moving patch gathered over all processors
+        std::vector<rbfq::BoundarySurface> surfaces_;
+
+        //- Per moving patch, per processor: local patch point -> merged point
+        std::vector<std::vector<std::vector<int>>> pieceToMerged_;
+
+        //- Where each centre comes from
+        std::vector<CentreSource> centreSources_;
+
+        //- The points this processor moves (not on moving/static patches)
+        labelList freePoints_;
+
+        //- The core's computation
+        std::unique_ptr<rbfq::MeshMotion> motion_;
+
+        //- Steps done
+        label nSteps_;
+
+
+    // Private Member Functions
+
+        //- Reject keywords this solver does not know (misspellings)
+        void checkKeywords() const;
+
+        //- Read the patch selections and motions
+        void readPatches();
+
+        //- Core settings from the dictionary (FatalIOError on bad values)
+        rbfq::MeshMotion::Settings readSettings() const;
+
+        //- Gather the patches, build centres and the core's set-up
+        void setUp();
+
+        //- A point in the plane of a 2D case (the position itself in 3D)
+        point project(const point& p) const;
+
+        //- Displacement of the points of moving patch m (local patch points)
+        tmp<vectorField> patchDisplacement(const label m) const;
+
+        //- No copy construct
+        rbfQuaternionMotionSolver(const rbfQuaternionMotionSolver&) = delete;
+
+        //- No copy assignment
+        void operator=(const rbfQuaternionMotionSolver&) = delete;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("rbfQuaternion");
+
+
+    // Constructors
+
+        //- Construct from polyMesh and IOdictionary
+        rbfQuaternionMotionSolver
+        (
+            const polyMesh& mesh,
+            const IOdictionary& dict
+        );
+
+        //- Construct from components
+        rbfQuaternionMotionSolver
+        (
+            const polyMesh& mesh,
+            const IOdictionary& dict,
+            const pointVectorField& pointDisplacement,
+            const pointIOField& points0
+        );
+
+
+    //- Destructor
+    virtual ~rbfQuaternionMotionSolver();
+
+
+    // Member Functions
+
+        //- The current points: reference points plus displacement
+        virtual tmp<pointField> curPoints() const;
+
+        //- Compute the displacement of every point for the current time
+        virtual void solve();
+
+        //- Update after a topology change: redo the set-up
+        virtual void updateMesh(const mapPolyMesh&);
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

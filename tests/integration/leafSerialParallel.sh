@@ -1,0 +1,64 @@
+#!/bin/bash
+#------------------------------------------------------------------------------
+# The sycamore leaf (coarse mesh) rotated to 15 degrees with the hybrid:
+#   - serial run: moveDynamicMesh completes, checkMesh at 15 degrees is clean
+#    ;
+#   - parallel run (decomposePar, mpirun -np 2, reconstructPar): the points
+#     equal the serial ones to a relative 1e-9.
+#------------------------------------------------------------------------------
+# shellcheck disable=SC1091
+. "$(dirname "$0")/testFunctions"
+
+serial="$(freshCase sycamoreLeaf leafSerial)"
+parallel="$(freshCase sycamoreLeaf leafParallel)"
+
+if (cd "$serial" && ./Allrun -coarse -angle 15 > log.Allrun 2>&1)
+then
+    pass "serial run to 15 degrees"
+else
+    fail "serial run (see $serial/log.Allrun)"; tail -20 "$serial/log.Allrun"
+fi
+
+if grep -q "Mesh OK." "$serial"/log.checkMesh* 2>/dev/null \
+&& [ -d "$serial/15" ] \
+&& (cd "$serial" && checkMesh -latestTime 2>&1 | grep -q "Mesh OK.")
+then
+    pass "checkMesh clean at 15 degrees"
+else
+    fail "checkMesh at 15 degrees"
+fi
+
+grep -q "rbfQuaternion: step 15 " "$serial/log.moveDynamicMesh" \
+    && pass "one log line per step" || fail "per-step log line missing"
+
+if (cd "$parallel" && ./Allrun -coarse -angle 15 -parallel > log.Allrun 2>&1)
+then
+    pass "parallel run to 15 degrees"
+else
+    fail "parallel run (see $parallel/log.Allrun)"; tail -20 "$parallel/log.Allrun"
+fi
+
+python3 - "$serial" "$parallel" <<'PYEOF' && pass "parallel points equal serial (rel 1e-9)" || fail "serial/parallel comparison"
+import math, re, sys
+def read_points(path):
+    txt = open(path).read()
+    body = txt[txt.index('(', txt.index('FoamFile') + 10):]
+    m = re.search(r'\n(\d+)\s*\n\(', txt)
+    n = int(m.group(1))
+    vals = re.findall(r'\(([-+0-9.eE]+) ([-+0-9.eE]+) ([-+0-9.eE]+)\)', txt[m.end()-1:])
+    assert len(vals) == n, (len(vals), n)
+    return [tuple(map(float, v)) for v in vals]
+s0 = read_points(sys.argv[1] + '/constant/polyMesh/points')
+s = read_points(sys.argv[1] + '/15/polyMesh/points')
+p = read_points(sys.argv[2] + '/15/polyMesh/points')
+assert len(s) == len(p), 'point counts differ'
+scale = max(math.sqrt(x*x + y*y + z*z) for x, y, z in s)
+err = max(max(abs(a - b) for a, b in zip(u, v)) for u, v in zip(s, p))
+print('  max |serial - parallel| / scale = %.3e' % (err/scale))
+assert err/scale < 1e-9
+moved = max(max(abs(a - b) for a, b in zip(u, v)) for u, v in zip(s0, s))
+print('  max displacement = %.4f' % moved)
+assert moved > 0.1, 'mesh did not move'
+PYEOF
+
+finish

@@ -1,0 +1,236 @@
+// Unit tests: rbfq::HybridBlend, the thesis's blend of the closest boundary
+// point's rigid motion with the RBF displacement
+
+#include "HybridBlend.H"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace
+{
+
+rbfq::PointArray randomCloud(int n, double lo, double hi, unsigned seed)
+{
+    std::mt19937 gen(seed);
+    std::uniform_real_distribution<double> u(lo, hi);
+    rbfq::PointArray p(n, 3);
+    for (int i = 0; i < n; ++i)
+    {
+        p.row(i) << u(gen), u(gen), u(gen);
+    }
+    return p;
+}
+
+std::vector<rbfq::RigidMotion> randomMotions(int n, unsigned seed)
+{
+    std::mt19937 gen(seed);
+    std::normal_distribution<double> g(0, 1);
+    std::vector<rbfq::RigidMotion> m;
+    for (int i = 0; i < n; ++i)
+    {
+        m.push_back
+        (
+            rbfq::RigidMotion
+            (
+                Eigen::Quaterniond(g(gen), g(gen), g(gen), g(gen)),
+                rbfq::Vec3(g(gen), g(gen), g(gen))
+            )
+        );
+    }
+    return m;
+}
+
+} // End anonymous namespace
+
+
+TEST(HybridBlend, ClosestPointsAndDistancesAgainstBruteForce)
+{
+    const rbfq::PointArray b = randomCloud(300, -1, 1, 1);
+    const rbfq::PointArray x = randomCloud(400, -2, 2, 2);
+    const rbfq::HybridBlend blend(b, x);
+    ASSERT_EQ(blend.size(), 400);
+    ASSERT_EQ(blend.nBoundary(), 300);
+
+    double dMax = 0;
+    for (int i = 0; i < x.rows(); ++i)
+    {
+        int best = -1;
+        double bestD = 1e300;
+        for (int j = 0; j < b.rows(); ++j)
+        {
+            const double d = (b.row(j) - x.row(i)).norm();
+            if (d < bestD) { bestD = d; best = j; }
+        }
+        EXPECT_EQ(blend.closest(i), best);
+        EXPECT_NEAR(blend.distance(i), bestD, 1e-14);
+        dMax = std::max(dMax, bestD);
+    }
+    EXPECT_NEAR(blend.localMaxDistance(), dMax, 1e-14);
+}
+
+
+TEST(HybridBlend, BoundaryPointsFollowTheirRigidMotion)
+{
+    const rbfq::PointArray b = randomCloud(50, -1, 1, 3);
+    // The points to move include all boundary points
+    rbfq::PointArray x(60, 3);
+    x.topRows(50) = b;
+    x.bottomRows(10) = randomCloud(10, -1, 1, 4);
+    const std::vector<rbfq::RigidMotion> m = randomMotions(50, 5);
+
+    rbfq::HybridBlend blend(b, x);
+    const rbfq::PointArray rbf = 1e3*randomCloud(60, -1, 1, 6);
+    const char* const names[4] =
+        {"Gaussian", "exponential", "WendlandC0", "WendlandC2"};
+    for (int k = 0; k < 4; ++k)
+    {
+        const std::unique_ptr<rbfq::Weight> w = rbfq::Weight::New
+        (
+            names[k], rbfq::WeightParameters(3, blend.localMaxDistance())
+        );
+        blend.setWeight(*w);
+        rbfq::PointArray disp;
+        blend.apply(m, rbf, disp);
+        ASSERT_EQ(disp.rows(), 60);
+        for (int i = 0; i < 50; ++i)
+        {
+            EXPECT_EQ(blend.closest(i), i);
+            EXPECT_EQ(blend.distance(i), 0.0);
+            EXPECT_EQ(blend.weight(i), 1.0);
+            const rbfq::Vec3 x0 = b.row(i).transpose();
+            const rbfq::Vec3 expected =
+                m[i].rotation.toRotationMatrix()*x0 + m[i].translation - x0;
+            EXPECT_NEAR((disp.row(i).transpose() - expected).norm(), 0, 1e-12);
+        }
+    }
+}
+
+
+TEST(HybridBlend, FarAwayTheRbfRules)
+{
+    rbfq::PointArray b(2, 3);
+    b << 0, 0, 0,  1, 0, 0;
+    rbfq::PointArray x(2, 3);
+    x << 0, 10, 0,  20, 0, 0;
+    const std::vector<rbfq::RigidMotion> m = randomMotions(2, 7);
+    rbfq::PointArray rbf(2, 3);
+    rbf << 0.1, 0.2, 0.3,  -1, 2, -3;
+
+    rbfq::HybridBlend blend(b, x);
+    blend.setWeight(*rbfq::Weight::New("Gaussian", rbfq::WeightParameters(1)));
+    EXPECT_LT(blend.weight(0), 1e-40);
+    rbfq::PointArray disp;
+    blend.apply(m, rbf, disp);
+    EXPECT_NEAR((disp - rbf).norm(), 0, 1e-12);
+
+    // Wendland: the farthest point (d = d_max) gets exactly the RBF value
+    blend.setWeight
+    (
+        *rbfq::Weight::New
+        (
+            "WendlandC2", rbfq::WeightParameters(1, blend.localMaxDistance())
+        )
+    );
+    EXPECT_EQ(blend.weight(1), 0.0);
+    EXPECT_GT(blend.weight(0), 0.0);
+    blend.apply(m, rbf, disp);
+    EXPECT_EQ(disp.row(1), rbf.row(1));
+}
+
+
+TEST(HybridBlend, TheWeightMultipliesTheQuaternionMotion)
+{
+    // One boundary point at the origin moving by (1, 0, 0), RBF (0, 1, 0):
+    // the blend must be (w, 1 - w, 0), not (1 - w, w, 0)
+    rbfq::PointArray b(1, 3);
+    b << 0, 0, 0;
+    rbfq::PointArray x(1, 3);
+    x << 0, 0, 1;
+    std::vector<rbfq::RigidMotion> m
+    (
+        1, rbfq::RigidMotion(Eigen::Quaterniond::Identity(), rbfq::Vec3(1, 0, 0))
+    );
+    rbfq::PointArray rbf(1, 3);
+    rbf << 0, 1, 0;
+
+    rbfq::HybridBlend blend(b, x);
+    blend.setWeight(*rbfq::Weight::New("exponential", rbfq::WeightParameters(0.5)));
+    const double w = std::exp(-0.5);
+    EXPECT_NEAR(blend.weight(0), w, 1e-15);
+
+    rbfq::PointArray disp;
+    blend.apply(m, rbf, disp);
+    EXPECT_NEAR(disp(0, 0), w, 1e-15);
+    EXPECT_NEAR(disp(0, 1), 1 - w, 1e-15);
+    EXPECT_NEAR(disp(0, 2), 0, 1e-15);
+
+    // A rotation: delta_q = Q x0 Q* + T - x0 of the CLOSEST point's motion,
+    // applied to the point's own position (not the boundary point's)
+    m[0] = rbfq::RigidMotion
+    (
+        Eigen::Quaterniond(Eigen::AngleAxisd(0.5*3.14159265358979323846, rbfq::Vec3(1, 0, 0))),
+        rbfq::Vec3(0, 0, 0.5)
+    );
+    blend.apply(m, rbf, disp);
+    // x0 = (0,0,1) turned a quarter about x: (0,-1,0); + T: (0,-1,0.5)
+    const rbfq::Vec3 dq(0, -1, -0.5);
+    EXPECT_NEAR((disp.row(0).transpose() - (w*dq + (1 - w)*rbfq::Vec3(0, 1, 0))).norm(), 0, 1e-15);
+}
+
+
+TEST(HybridBlend, GeneralBlendAgainstDirectFormula)
+{
+    const rbfq::PointArray b = randomCloud(40, -1, 1, 8);
+    const rbfq::PointArray x = randomCloud(100, -3, 3, 9);
+    const std::vector<rbfq::RigidMotion> m = randomMotions(40, 10);
+    const rbfq::PointArray rbf = randomCloud(100, -1, 1, 11);
+
+    rbfq::HybridBlend blend(b, x);
+    const rbfq::WeightParameters p(0.7, blend.localMaxDistance());
+    const std::unique_ptr<rbfq::Weight> w = rbfq::Weight::New("WendlandC0", p);
+    blend.setWeight(*w);
+    rbfq::PointArray disp;
+    blend.apply(m, rbf, disp);
+
+    for (int i = 0; i < x.rows(); ++i)
+    {
+        const int c = blend.closest(i);
+        const rbfq::Vec3 x0 = x.row(i).transpose();
+        const double d = (b.row(c).transpose() - x0).norm();
+        const double xi = d/p.maxDistance;
+        const double wi = (1 - xi)*(1 - xi);
+        EXPECT_NEAR(blend.weight(i), wi, 1e-14);
+        const rbfq::Vec3 dq =
+            m[c].rotation.toRotationMatrix()*x0 + m[c].translation - x0;
+        const rbfq::Vec3 expected = wi*dq + (1 - wi)*rbf.row(i).transpose();
+        EXPECT_NEAR((disp.row(i).transpose() - expected).norm(), 0, 1e-12);
+    }
+}
+
+
+TEST(HybridBlend, Errors)
+{
+    const rbfq::PointArray b = randomCloud(5, -1, 1, 12);
+    const rbfq::PointArray x = randomCloud(7, -1, 1, 13);
+    rbfq::HybridBlend blend(b, x);
+    rbfq::PointArray disp;
+    const std::vector<rbfq::RigidMotion> m = randomMotions(5, 14);
+    const rbfq::PointArray rbf = rbfq::PointArray::Zero(7, 3);
+
+    EXPECT_THROW(blend.apply(m, rbf, disp), rbfq::InputError);   // no weight
+    blend.setWeight(*rbfq::Weight::New("Gaussian", rbfq::WeightParameters()));
+    EXPECT_NO_THROW(blend.apply(m, rbf, disp));
+    EXPECT_THROW(blend.apply(randomMotions(4, 1), rbf, disp), rbfq::InputError);
+    EXPECT_THROW(blend.apply(m, rbfq::PointArray::Zero(6, 3), disp), rbfq::InputError);
+
+    EXPECT_THROW(rbfq::HybridBlend(rbfq::PointArray(0, 3), x), rbfq::InputError);
+
+    // No points here (a processor without any): fine
+    rbfq::HybridBlend none(b, rbfq::PointArray(0, 3));
+    EXPECT_EQ(none.localMaxDistance(), 0.0);
+    none.setWeight(*rbfq::Weight::New("Gaussian", rbfq::WeightParameters()));
+    none.apply(m, rbfq::PointArray(0, 3), disp);
+    EXPECT_EQ(disp.rows(), 0);
+}
