@@ -18,6 +18,8 @@ License
 #include "boundaryMotions.H"
 
 #include <algorithm>
+#include <cstdio>
+#include <string>
 #include <tuple>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -69,9 +71,18 @@ static void fatalInput(const dictionary& dict, const rbfq::InputError& err)
     {
         FatalIOError
             << "Valid choices for " << err.keyword().c_str() << ": "
-            << toWordList(err.choices()) << nl;
+            << flatOutput(toWordList(err.choices())) << nl;
     }
     FatalIOError << exit(FatalIOError);
+}
+
+
+//- A number with a few significant digits, for log lines
+static std::string sig(const double x, const int digits = 3)
+{
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), "%.*g", digits, x);
+    return buf;
 }
 
 
@@ -135,7 +146,7 @@ void Foam::rbfQuaternionMotionSolver::checkKeywords() const
 
         FatalIOErrorInFunction(d)
             << "rbfQuaternion: unknown keyword '" << key << "'" << nl
-            << "Valid keywords: " << valid << nl
+            << "Valid keywords: " << flatOutput(valid) << nl
             << exit(FatalIOError);
     }
 }
@@ -153,7 +164,7 @@ void Foam::rbfQuaternionMotionSolver::readPatches()
             << "rbfQuaternion: keyword 'movingPatches' is missing." << nl
             << "Give a dictionary (patch name -> solid-body motion) or a list"
             << " of patch names whose motion comes from pointDisplacement."
-            << nl << "Patches: " << userPatchNames(pbm) << nl
+            << nl << "Patches: " << flatOutput(userPatchNames(pbm)) << nl
             << exit(FatalIOError);
     }
 
@@ -173,7 +184,7 @@ void Foam::rbfQuaternionMotionSolver::readPatches()
     {
         FatalIOErrorInFunction(d)
             << "rbfQuaternion: 'movingPatches' is empty." << nl
-            << "Patches: " << userPatchNames(pbm) << nl
+            << "Patches: " << flatOutput(userPatchNames(pbm)) << nl
             << exit(FatalIOError);
     }
 
@@ -185,7 +196,7 @@ void Foam::rbfQuaternionMotionSolver::readPatches()
             FatalIOErrorInFunction(d)
                 << "rbfQuaternion: unknown patch '" << name << "' in '"
                 << keyword << "'." << nl
-                << "Valid patches: " << userPatchNames(pbm) << nl
+                << "Valid patches: " << flatOutput(userPatchNames(pbm)) << nl
                 << exit(FatalIOError);
         }
         if (polyPatch::constraintType(pbm[patchi].type()))
@@ -618,9 +629,10 @@ void Foam::rbfQuaternionMotionSolver::setUp()
     }
     Info<< ", solver " << motion_->interpolator().solverName().c_str()
         << ", condition estimate "
-        << motion_->interpolator().conditionEstimate()
+        << sig(motion_->interpolator().conditionEstimate(), 2).c_str()
         << (emptyDir_ >= 0 ? ", 2D" : ", 3D")
-        << ", set-up time " << timer.elapsedTime() << " s" << endl;
+        << ", set-up time " << sig(timer.elapsedTime()).c_str() << " s"
+        << endl;
 }
 
 
@@ -852,10 +864,12 @@ void Foam::rbfQuaternionMotionSolver::solve()
     ++nSteps_;
     Info<< "rbfQuaternion: step " << nSteps_ << " time "
         << mesh().time().timeName()
-        << ": solve " << timings.fit << " s, evaluate " << timings.evaluate
-        << " s, blend " << timings.blend << " s, total "
-        << timer.elapsedTime() << " s, max boundary displacement "
-        << maxBoundaryDisp << endl;
+        << ": solve " << sig(timings.fit).c_str()
+        << " s, evaluate " << sig(timings.evaluate).c_str()
+        << " s, blend " << sig(timings.blend).c_str()
+        << " s, total " << sig(timer.elapsedTime()).c_str()
+        << " s, max boundary displacement "
+        << sig(maxBoundaryDisp, 6).c_str() << endl;
 }
 
 

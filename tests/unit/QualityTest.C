@@ -678,13 +678,19 @@ TEST(QualityCells, BoxesByHand)
 }
 
 
-TEST(QualityCells, DecomposedPyramidsOfACube)
+TEST(QualityCells, PyramidsUseTheirBaseCorners)
 {
-    // Six pyramids with their apex at the centre of the unit cube: no
-    // corner metric applies (the apex has four faces), so each is cut into
-    // tetrahedra (average of the cell's points, face edge, average of the
-    // face's points).  Checked against the same decomposition written out
-    // here, on the pyramids moved at random.
+    // Six pyramids with their apex at the centre of the unit cube.  The
+    // apex has four faces, so no corner of its own; the four base corners
+    // are alike: edges e_a, e_b along the base, e_c = (1/2, 1/2, 1/2) to
+    // the apex.  lambda = A^T A = [[1, 0, 1/2], [0, 1, 1/2], [1/2, 1/2, 3/4]],
+    // det A = 1/2.  Target: 90 degrees between e_a and e_b (the square),
+    // 60 degrees between each and e_c (triangles):
+    // G = [[1, 0, 1/2], [0, 1, 1/2], [1/2, 1/2, 1]], det G = 1/2,
+    // G^-1 = [[3/2, 1/2, -1], [1/2, 3/2, -1], [-1, -1, 2]],
+    // trace(lambda G^-1) = 3/2 + 3/2 + 3/2 - 1 - 1 = 5/2,
+    // det T = det A / sqrt(det G) = 2^(-1/2), det T^(2/3) = 2^(-1/3):
+    //     f_shape = 3 2^(-1/3) / (5/2) = (6/5) 2^(-1/3) = 0.9524406311809...
     const Block cube(1);
     PointArray p(9, 3);
     p.topRows(8) = cube.points;
@@ -702,51 +708,111 @@ TEST(QualityCells, DecomposedPyramidsOfACube)
         pyramids.push_back(c);
     }
     const MeshQuality q(connect(9, pyramids), p);
-    const PointArray moved = jitter(p, 0.1, 9, false);
     MeshQuality::Values v;
-    q.evaluate(moved, v);
-
+    q.evaluate(p, v);
     for (int c = 0; c < 6; ++c)
     {
-        EXPECT_EQ(q.kind(c), MeshQuality::decomposedCell);
-        EXPECT_NEAR(q.referenceMeasures()[c], 1.0/6, tol);
-
-        const auto x = [&](const int i) -> Vec3
-        {
-            return moved.row(i).transpose();
-        };
-        Vec3 cc = Vec3::Zero();
-        for (int i = 0; i < 4; ++i)
-        {
-            cc += x(pyramids[c][0][i]);
-        }
-        cc = (cc + x(8))/5;
-        double sumInverse = 0;
-        int n = 0;
-        for (const Face& f : pyramids[c])
-        {
-            Vec3 fc = Vec3::Zero();
-            for (const int i : f)
-            {
-                fc += x(i);
-            }
-            fc /= double(f.size());
-            for (std::size_t i = 0; i < f.size(); ++i)
-            {
-                const double s =
-                    KnuppMetrics::tetShape
-                    (
-                        cc, x(f[i]), x(f[(i + 1) % f.size()]), fc
-                    );
-                ASSERT_GT(s, 0);
-                sumInverse += 1/s;
-                ++n;
-            }
-        }
-        EXPECT_EQ(n, 16);
-        EXPECT_NEAR(v.shape[c], n/sumInverse, 1e-12);
+        EXPECT_EQ(q.kind(c), MeshQuality::cornerCell);
+        EXPECT_NEAR(v.measure[c], 1.0/6, tol);
+        EXPECT_NEAR(v.shape[c], 1.2/std::cbrt(2.0), 1e-12);
     }
-    EXPECT_EQ(v.nInverted, 0);
+
+    // The apex pushed through the base of the bottom pyramid (cell 4,
+    // the base z = 0): it is inverted
+    PointArray down = p;
+    down.row(8) << 0.5, 0.5, -0.3;
+    q.evaluate(down, v);
+    EXPECT_EQ(v.inverted[4], 1);
+
+    // The square pyramid with all edges equal: 1
+    PointArray r(5, 3);
+    r << 0, 0, 0,  1, 0, 0,  1, 1, 0,  0, 1, 0,  0.5, 0.5, 1/std::sqrt(2.0);
+    const Cell regular{{0, 3, 2, 1}, {0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}};
+    const MeshQuality qr(connect(5, {regular}), r);
+    qr.evaluate(r, v);
+    EXPECT_NEAR(v.shape[0], 1, tol);
+}
+
+
+TEST(QualityCells, SplitFaceHexIsDecomposed)
+{
+    // A cube whose top face is split into four (the cell next to a refined
+    // one): pentagons on the sides, so the cell is cut into tetrahedra
+    // (average of the cell's points, face edge, average of the face's
+    // points).  Checked against that decomposition written out here, on
+    // the cell's points moved at random.
+    const Block cube(1);
+    PointArray p(13, 3);
+    p.topRows(8) = cube.points;
+    // top edge midpoints 8..11 (y=0, x=1, y=1, x=0) and face centre 12
+    p.row(8) << 0.5, 0, 1;
+    p.row(9) << 1, 0.5, 1;
+    p.row(10) << 0.5, 1, 1;
+    p.row(11) << 0, 0.5, 1;
+    p.row(12) << 0.5, 0.5, 1;
+    int v[8];
+    cube.corners(0, 0, 0, v);
+    const Cell cell
+    {
+        {v[0], v[3], v[2], v[1]},                 // bottom
+        {v[0], v[4], 11, v[7], v[3]},             // x = 0
+        {v[1], v[2], v[6], 9, v[5]},              // x = 1
+        {v[0], v[1], v[5], 8, v[4]},              // y = 0
+        {v[3], v[7], 10, v[6], v[2]},             // y = 1
+        {v[4], 8, 12, 11}, {8, v[5], 9, 12},      // top, split
+        {12, 9, v[6], 10}, {11, 12, 10, v[7]}
+    };
+    const MeshQuality q(connect(13, {cell}), p);
+    EXPECT_EQ(q.kind(0), MeshQuality::decomposedCell);
+    EXPECT_NEAR(q.referenceMeasures()[0], 1, tol);
+
+    std::mt19937 gen(4);
+    std::uniform_real_distribution<double> u(-0.1, 0.1);
+    PointArray moved = p;
+    for (int i = 0; i < moved.rows(); ++i)
+    {
+        moved.row(i) += Eigen::RowVector3d(u(gen), u(gen), u(gen));
+    }
+    MeshQuality::Values values;
+    q.evaluate(moved, values);
+
+    const auto x = [&](const int i) -> Vec3
+    {
+        return moved.row(i).transpose();
+    };
+    Vec3 cc = Vec3::Zero();
+    for (int i = 0; i < 13; ++i)
+    {
+        cc += x(i);
+    }
+    cc /= 13;
+    double sumInverse = 0;
+    int n = 0;
+    for (const Face& f : cell)
+    {
+        Vec3 fc = Vec3::Zero();
+        for (const int i : f)
+        {
+            fc += x(i);
+        }
+        fc /= double(f.size());
+        for (std::size_t i = 0; i < f.size(); ++i)
+        {
+            const double s =
+                KnuppMetrics::tetShape(cc, x(f[i]), x(f[(i + 1) % f.size()]), fc);
+            ASSERT_GT(s, 0);
+            sumInverse += 1/s;
+            ++n;
+        }
+    }
+    EXPECT_EQ(n, 4 + 4*5 + 4*4);
+    EXPECT_NEAR(values.shape[0], n/sumInverse, 1e-12);
+    EXPECT_EQ(values.nInverted, 0);
+
+    // Unmoved: the decomposition of a cube is not 1 (see MeshQuality.H)
+    q.evaluate(p, values);
+    EXPECT_LT(values.shape[0], 0.9);
+    EXPECT_GT(values.shape[0], 0.7);
 }
 
 
@@ -805,7 +871,7 @@ TEST(QualityInverted, InvertedCellsGetZeroAndAreCounted)
     const Block blk(2);
     const MeshQuality hq(connect(int(blk.points.rows()), blk.hexes()), blk.points);
     PointArray p = blk.points;
-    p.row(blk.id(1, 1, 1)) << 0.5, 0.5, 1.45;
+    p.row(blk.id(1, 1, 1)) << 0.5, 0.5, 3.0;
     hq.evaluate(p, v);
     EXPECT_GT(v.nInverted, 0);
     for (int cell = 0; cell < hq.nCells(); ++cell)
@@ -834,13 +900,14 @@ TEST(QualityInverted, TurnedOver2DMeshIsInverted)
         EXPECT_EQ(v.sizeShape[c], 0);
     }
 
-    // One triangle folded by moving one interior point across an edge
+    // Quadrilaterals turned over: the centre point moved far beyond the
+    // right-hand side (x = 2.5): the cells there have negative areas
     const Extruded quads = grid2D(2, false);
     const MeshQuality q4(quads.connectivity(), quads.points);
     PointArray r = quads.points;
     const int centre = 4;            // (0.5, 0.5), at z = 0 and z = 1
-    r.row(centre) << 1.2, 0.5, 0;
-    r.row(centre + 9) << 1.2, 0.5, 1;
+    r.row(centre) << 2.5, 0.5, 0;
+    r.row(centre + 9) << 2.5, 0.5, 1;
     q4.evaluate(r, v);
     EXPECT_GT(v.nInverted, 0);
 }
@@ -923,6 +990,52 @@ TEST(QualityRigid, RotationLeavesEveryCellUnchanged2D)
         full.bottomRows(half).col(2).setOnes();
         expectRigidInvariance(m.connectivity(), m.points, full);
     }
+}
+
+
+TEST(QualityRigid, RotationLeavesPyramidsAndDecomposedCellsUnchanged)
+{
+    // Six pyramids about the centre of the unit cube (corner cells with an
+    // apex) and one cube with a split top face (decomposed), all points moved
+    const Block cube(1);
+    PointArray p(14, 3);
+    p.topRows(8) = cube.points;
+    p.row(8) << 0.5, 0.5, 0.5;          // pyramids' apex
+    p.row(9) << 0.5, 0, 1;              // split face: edge midpoints
+    p.row(10) << 1, 0.5, 1;
+    p.row(11) << 0.5, 1, 1;
+    p.row(12) << 0, 0.5, 1;
+    p.row(13) << 0.5, 0.5, 1;           // and centre
+    int v[8];
+    cube.corners(0, 0, 0, v);
+    std::vector<Cell> pyramids;
+    for (const Face& base : hexCell(v))
+    {
+        Cell c{base};
+        for (std::size_t i = 0; i < base.size(); ++i)
+        {
+            c.push_back({base[(i + 1) % base.size()], base[i], 8});
+        }
+        pyramids.push_back(c);
+    }
+    const std::vector<Cell> split
+    {{
+        {v[0], v[3], v[2], v[1]},
+        {v[0], v[4], 12, v[7], v[3]}, {v[1], v[2], v[6], 10, v[5]},
+        {v[0], v[1], v[5], 9, v[4]}, {v[3], v[7], 11, v[6], v[2]},
+        {v[4], 9, 13, 12}, {9, v[5], 10, 13},
+        {13, 10, v[6], 11}, {12, 13, 11, v[7]}
+    }};
+
+    std::mt19937 gen(8);
+    std::uniform_real_distribution<double> u(-0.1, 0.1);
+    PointArray moved = p;
+    for (int i = 0; i < moved.rows(); ++i)
+    {
+        moved.row(i) += Eigen::RowVector3d(u(gen), u(gen), u(gen));
+    }
+    expectRigidInvariance(connect(14, pyramids), p, moved);
+    expectRigidInvariance(connect(14, split), p, moved);
 }
 
 

@@ -461,9 +461,10 @@ std::string rbfq::RbfInterpolator::conditioningMessage
         m << "    - a shape parameter scaled to the geometry: the conditioning"
           << " of " << k << " degrades as shapeParameter*q -> 0 (now "
           << str(eps*q) << "; shapeParameter*L = " << str(eps*L) << ").  A"
-          << " larger shapeParameter (e.g. " << str(10*eps) << ") conditions"
-          << " better but narrows the kernel; about 1/L = " << str(1/L)
-          << " gives the smoothest motion and is the worst conditioned.\n";
+          << " larger shapeParameter (try " << str(std::max(10*eps, 1/L))
+          << ") conditions better but narrows the kernel; about 1/L = "
+          << str(1/L) << " gives the smoothest motion and is the worst"
+          << " conditioned.\n";
     }
     else if (par == "supportRadius")
     {
@@ -716,7 +717,12 @@ void rbfq::RbfInterpolator::fit(const PointArray& values)
         applySystem(w, c, aw, ac);
         const Eigen::MatrixXd rw = d - aw;
         rel = rw.norm()/dNorm;
-        if (!std::isfinite(rel) || rel <= refineTolerance || iter == maxRefinements)
+        if
+        (
+            !std::isfinite(rel)
+         || rel <= refineTolerance
+         || iter == maxRefinements
+        )
         {
             break;
         }

@@ -312,7 +312,8 @@ public:
     // Member Functions
 
         //- Fit the values at the centres (N x 3): O(N^2), no
-        //  refactorization.  NumericalError if the residual is untrustworthy.
+        //  refactorization.  NumericalError if the residual is
+        //  untrustworthy; the previous fit is then kept.
         void fit(const PointArray& values);
 
         //- The interpolant at x (zero before the first fit())

@@ -17,9 +17,8 @@ Description
     - global kernels (Gaussian, multiquadric, inverseQuadratic,
       inverseMultiquadric, exponential) read the shapeParameter eps: phi is a
       function of eps r.  thinPlateSpline r^2 log r is global too but has no
-      parameter (a scaled TPS only adds r^2 log(eps) r^2, which the linear
-      polynomial does not absorb, so the library keeps the plain form and
-      ignores shapeParameter for it);
+      parameter: a shape parameter would change nothing (see
+      ThinPlateSpline.H), so shapeParameter is ignored for it;
     - compact kernels (Wendland, CTPS) read the supportRadius Rs: phi is a
       function of xi = r/Rs and is zero for xi >= 1.
 
@@ -161,8 +160,9 @@ public:
         //- phi at distance r >= 0
         virtual double value(double r) const = 0;
 
-        //- phi[i] = value(r[i]) for i < n (kernels override it with an
-        //  inlined loop, which is what RbfInterpolator calls)
+        //- phi[i] = value(r[i]) for i < n.  Kernels override it with a
+        //  vectorized loop (agreeing with value() to round-off); it is what
+        //  RbfInterpolator calls.
         virtual void values(const double* r, double* phi, int n) const;
 
         //- Is phi zero beyond a finite support radius?

@@ -159,9 +159,17 @@ bool rbfq::MeshQuality::setCorners(const int c)
     }
 
     std::vector<Corner> corners;
+    std::vector<int> skipped;
     for (int local = 0; local < nPts; ++local)
     {
         const std::vector<Incidence>& in = inc[local];
+        if (in.size() > 3)
+        {
+            // No corner of its own (a pyramid's apex): must be the end of
+            // a corner's edge, checked below
+            skipped.push_back(cp[local]);
+            continue;
+        }
         if (in.size() != 3)
         {
             return false;
@@ -218,6 +226,23 @@ bool rbfq::MeshQuality::setCorners(const int c)
             return false;
         }
         corners.push_back(k);
+    }
+
+    if (corners.empty())
+    {
+        return false;
+    }
+    for (const int v : skipped)
+    {
+        bool reached = false;
+        for (const Corner& k : corners)
+        {
+            reached = reached || k.e[0] == v || k.e[1] == v || k.e[2] == v;
+        }
+        if (!reached)
+        {
+            return false;
+        }
     }
 
     corners_.insert(corners_.end(), corners.begin(), corners.end());

@@ -32,23 +32,27 @@ Description
           (KnuppMetrics::cornerShape2D at 90 degrees); 1 for a square.
         - 2D polygon of 5 or more points: triangles fanned about the
           face's point average, harmonic mean of their triangle shapes
-          (a regular hexagon gives 1, a regular pentagon 0.98; corner
-          targets would give 0 at the straight corners of hanging nodes).
+          (a regular hexagon gives 1, a regular pentagon 0.974, a regular
+          octagon 0.947; corner targets would give 0 at the straight
+          corners of hanging nodes).
         - Tetrahedron: Knupp's tetrahedron shape (exact, METHOD.md).
-        - Cells with triangle and quadrilateral faces only, in which every
-          point is shared by exactly three faces (hexahedra, prisms, and
-          the like): the harmonic mean of the corner shapes at every point,
-          the target corner having the angles of the regular faces that
-          meet there (90 degrees for a quadrilateral, 60 for a triangle).
-          This is Knupp's hexahedron shape (1 for a cube) and gives 1 for
-          a prism with equilateral ends and square sides.
-        - Any other cell (pyramids, polyhedra, cells with hanging points
-          on split faces): tetrahedra from the cell's point average, the
-          face's point average and each edge of each face, harmonic mean
-          of their tetrahedron shapes.  Not 1 for an ideal cell (a regular
-          square pyramid gives 0.80, a cube would give 0.79): these values
-          compare such cells with each other, not with the ideal cells
-          above.
+        - Cells with triangle and quadrilateral faces only (hexahedra,
+          prisms, pyramids, and the like): the harmonic mean of the corner
+          shapes at every point shared by exactly three faces, the target
+          corner having the angles of the regular faces that meet there
+          (90 degrees for a quadrilateral, 60 for a triangle).  This is
+          Knupp's hexahedron shape (1 for a cube); it gives 1 for a prism
+          with equilateral ends and square sides and, at its four base
+          corners, for the square pyramid with all edges equal.  A point
+          shared by more faces (a pyramid's apex) has no corner of its own
+          but is the end of the corners' edges, so that its moves count.
+        - Any other cell (polyhedra, cells with hanging points on split
+          faces, whose straight corners the corner metric would call
+          degenerate): tetrahedra from the cell's point average, the face's
+          point average and each edge of each face, harmonic mean of their
+          tetrahedron shapes.  Not 1 for an ideal cell (a cube cut this way
+          gives 0.80): these values compare such cells with each other, not
+          with the ideal cells above.
         The harmonic mean n / sum(1/f_k) is Knupp's own way of combining
         corner shapes (his quadrilateral and hexahedron metrics are exactly
         that); it is 0 as soon as one corner or piece is degenerate or

@@ -4,6 +4,9 @@
 License
     GNU General Public License version 3 or later.
 
+InNamespace
+    rbfq
+
 Description
     A quaternion and a translation at every point of a moving boundary
     patch (METHOD.md section 2), from the patch's reference surface and its

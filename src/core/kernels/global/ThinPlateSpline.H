@@ -12,11 +12,13 @@ Description
     limit).
 
     It has no parameter: shapeParameter is ignored (neither read nor
-    checked).  A scaled form (eps r)^2 log(eps r) differs from eps^2 r^2 log r
-    by eps^2 log(eps) r^2, a quadratic polynomial that the linear polynomial
-    of RbfInterpolator does not absorb, so there is no well-defined "shape"
-    for it; note that the kernel is therefore not invariant to the length
-    unit of the case.
+    checked), because a shape parameter would change nothing.  Since
+    (eps r)^2 log(eps r) = eps^2 (r^2 log r + log(eps) r^2), and the
+    polynomial's side conditions sum_j w_j = 0, sum_j w_j c_j = 0 reduce
+    sum_j w_j |x - c_j|^2 to a constant, a scaled TPS gives the same
+    interpolant: the constant goes into the polynomial, eps^2 into the
+    weights.  For the same reason the interpolant does not depend on the
+    length unit of the case.
 
     Conditionally positive definite (of order 2): RbfInterpolator requires
     the linear polynomial and solves the saddle-point system with an LU
