@@ -38,7 +38,7 @@ else
     fail "parallel run (see $parallel/log.Allrun)"; tail -20 "$parallel/log.Allrun"
 fi
 
-python3 - "$serial" "$parallel" <<'PYEOF' && pass "parallel points equal serial (rel 1e-9)" || fail "serial/parallel comparison"
+python3 - "$serial" "$parallel" <<'PYEOF' && pass "parallel points equal serial (rel 1e-9); 2D columns move identically, in plane" || fail "serial/parallel comparison"
 import math, re, sys
 def read_points(path):
     txt = open(path).read()
@@ -59,6 +59,18 @@ assert err/scale < 1e-9
 moved = max(max(abs(a - b) for a, b in zip(u, v)) for u, v in zip(s0, s))
 print('  max displacement = %.4f' % moved)
 assert moved > 0.1, 'mesh did not move'
+# 2D: the front and back points of a column move identically, in the plane
+cols = {}
+for u, v in zip(s0, s):
+    cols.setdefault((u[0], u[1]), []).append((u, v))
+bad = 0
+for pts in cols.values():
+    assert len(pts) == 2, 'a column without two points'
+    (u1, v1), (u2, v2) = pts
+    if abs(v1[0] - v2[0]) > 0 or abs(v1[1] - v2[1]) > 0: bad += 1
+    if v1[2] != u1[2] or v2[2] != u2[2]: bad += 1
+print('  columns: %d, front/back or out-of-plane mismatches: %d' % (len(cols), bad))
+assert bad == 0
 PYEOF
 
 finish

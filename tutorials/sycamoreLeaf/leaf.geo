@@ -23,9 +23,10 @@
 // Usage
 //     gmsh -3 -format msh22 [-setnumber meshScale S] leaf.geo -o leaf.msh
 //
-//     meshScale (default 1) multiplies every mesh size: 2 gives the coarse
-//     variant for quick tests, 0.5 a finer one.  The other parameters below
-//     may be set the same way.
+//     meshScale (default 1) multiplies every mesh size: 3 gives the coarse
+//     variant for quick tests (Allrun -coarse), 0.5 a finer one.  The other
+//     parameters below may be set the same way (stalkLength and stalkWidth
+//     are in the leaf's own units, before it is scaled to leafLength).
 // ---------------------------------------------------------------------------
 
 // Parameters ------------------------------------------------------------------
@@ -37,21 +38,22 @@ If (!Exists(thickness))   thickness = 0.1;   EndIf  // z extent (one cell)
 If (!Exists(leafSize))    leafSize = 0.022;  EndIf  // cell size at the leaf
 If (!Exists(outerSize))   outerSize = 0.75;  EndIf  // cell size at the circle
 If (!Exists(stalkLength)) stalkLength = 0.4; EndIf  // 0: no stalk
+If (!Exists(stalkWidth))  stalkWidth = 0.07; EndIf
 
 hLeaf  = leafSize*meshScale;
 hOuter = outerSize*meshScale;
 
-// Shape, in the leaf's own units (the whole outline is rescaled below).
+// Shape, in the leaf's own units (the whole outline is rescaled below;
+// 1 is about the length of the terminal lobe).
 // Lobes: direction (radians from +x), length and angular half width
 nLobes    = 5;
 lobeDir[] = {Pi/2, Pi/2 - 0.95, Pi/2 + 0.95, Pi/2 - 2.0, Pi/2 + 2.0};
 lobeLen[] = {1.0,  0.92,        0.92,        0.52,       0.52};
 lobeWid[] = {0.75, 0.75,        0.75,        0.55,       0.55};
 lobeTip   = 0.5;   // bump 1 - c|u| - (1 - c)u^2: c > 0 makes the tips pointed
-blend     = 6;     // smooth maximum (p-norm) of the bumps: rounds the sinuses
+blend     = 4;     // smooth maximum (p-norm) of the bumps: rounds the sinuses
 rBase     = 0.12;  // radius of the blade around the stalk junction
 
-stalkWidth  = 0.07;
 toothPitch  = 0.085; // distance between tooth notches along the margin
 toothHeight = 0.04;
 toothSkew   = 0.15;  // tips lean towards the lobe apex (fraction of a pitch)
@@ -124,31 +126,32 @@ nMark = #markS[];
 
 m = 0;
 For i In {1:nSample}
+    // (nested: a .geo condition evaluates all of its terms)
     If (m < nMark)
-    If (markS[m] <= cs[i] + 1e-9)
-        ds = cs[i] - cs[i - 1];
-        f  = (markS[m] - cs[i - 1])/ds;
-        px = cx[i - 1] + f*(cx[i] - cx[i - 1]);
-        py = cy[i - 1] + f*(cy[i] - cy[i - 1]);
-        If (markT[m] == 1)
-            tx = (cx[i] - cx[i - 1])/ds;
-            ty = (cy[i] - cy[i - 1])/ds;
-            pm = cp[i - 1] + f*(cp[i] - cp[i - 1]);
-            g  = Min(Max((pm - 0.3)/0.35, 0), 1);
-            // irregular heights: a fixed pseudo-random factor per tooth
-            h  = toothHeight*g*g*(3 - 2*g)*(0.55 + 0.45*Sin(1.2*m)^2);
-            lean = toothSkew*(markS[m + 1] - markS[m - 1])*g;
-            If (cr[i] < cr[i - 1])
-                lean = -lean;
+        If (markS[m] <= cs[i] + 1e-9)
+            ds = cs[i] - cs[i - 1];
+            f  = (markS[m] - cs[i - 1])/ds;
+            px = cx[i - 1] + f*(cx[i] - cx[i - 1]);
+            py = cy[i - 1] + f*(cy[i] - cy[i - 1]);
+            If (markT[m] == 1)
+                tx = (cx[i] - cx[i - 1])/ds;
+                ty = (cy[i] - cy[i - 1])/ds;
+                pm = cp[i - 1] + f*(cp[i] - cp[i - 1]);
+                g  = Min(Max((pm - 0.3)/0.35, 0), 1);
+                // irregular heights: a fixed pseudo-random factor per tooth
+                h  = toothHeight*g*g*(3 - 2*g)*(0.55 + 0.45*Sin(1.2*m)^2);
+                lean = toothSkew*(markS[m + 1] - markS[m - 1])*g;
+                If (cr[i] < cr[i - 1])
+                    lean = -lean;
+                EndIf
+                // outward normal of a counter-clockwise curve: (ty, -tx)
+                px += h*ty + lean*tx;
+                py += -h*tx + lean*ty;
             EndIf
-            // outward normal of a counter-clockwise curve: (ty, -tx)
-            px += h*ty + lean*tx;
-            py += -h*tx + lean*ty;
+            ox[m] = px;
+            oy[m] = py;
+            m += 1;
         EndIf
-        ox[m] = px;
-        oy[m] = py;
-        m += 1;
-    EndIf
     EndIf
 EndFor
 nOut = m;

@@ -57,6 +57,10 @@ Description
         corner shapes (his quadrilateral and hexahedron metrics are exactly
         that); it is 0 as soon as one corner or piece is degenerate or
         inverted, and still sees every corner (a minimum would not).
+        VTK's vtkMeshQuality (Verdict) takes the minimum of the corner
+        shapes for quadrilaterals and hexahedra instead: the two agree when
+        all corners are alike (parallelograms, parallelepipeds), and
+        Verdict's value is never the larger (tests/integration/qualityVtk).
 
     A degenerate or inverted cell (measure <= 0) gets f_size = f_shape =
     f_ss = 0.  A cell may also have f_shape = 0 with a positive measure: it
