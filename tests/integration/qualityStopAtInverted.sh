@@ -12,7 +12,8 @@
 #     columns with fewer cells;
 #   - the fields at the write times;
 #   - postProcess on the written times gives the run's rows again;
-#   - postProcess in parallel (2 processors) gives the serial rows.
+#   - in parallel (2 processors) the run stops the same way, and post-
+#     processing it in parallel gives the serial rows.
 #------------------------------------------------------------------------------
 # shellcheck disable=SC1091
 . "$(dirname "$0")/testFunctions"
@@ -218,21 +219,35 @@ else
     fail "postProcess rows differ from the run's (run.dat, serial.dat)"
 fi
 
-# Parallel post-processing gives the serial rows
-rm -rf postProcessing processor*
-if decomposePar -time '0:100' > log.decomposePar 2>&1 \
-    && mpirun --allow-run-as-root -np 2 postProcess -parallel \
-        > log.postProcess.parallel 2>&1
+# In parallel: the run stops the same way, and post-processing its
+# processor directories gives the rows of its reconstructed times
+mkdir -p parallel
+cp -r system constant 0 parallel/
+cd parallel || exit 1
+if decomposePar > log.decomposePar 2>&1 \
+    && mpirun --allow-run-as-root -np 2 moveDynamicMesh -parallel \
+        > log.moveDynamicMesh 2>&1 \
+    && grep -q "FIRST INVERTED CELLS" log.moveDynamicMesh
 then
-    if diff -q "$table" serial.dat >/dev/null
-    then
-        pass "parallel postProcess (2 processors) = serial"
-    else
-        fail "parallel rows differ from serial ($case/$table, serial.dat)"
-        diff "$table" serial.dat | head -6
-    fi
+    pass "parallel run (2 processors) stops at the inversion, exit 0"
 else
-    fail "parallel postProcess (see log.decomposePar, log.postProcess.parallel)"
+    fail "parallel run (see $case/parallel/log.*)"
 fi
+rm -rf postProcessing
+mpirun --allow-run-as-root -np 2 postProcess -parallel \
+    > log.postProcess.parallel 2>&1
+cp "$table" parallel.dat
+rm -rf postProcessing
+reconstructPar > log.reconstructPar 2>&1
+postProcess > log.postProcess 2>&1
+cp "$table" serial.dat
+if [ "$(grep -vc '^#' serial.dat)" -ge 3 ] && diff -q parallel.dat serial.dat >/dev/null
+then
+    pass "parallel postProcess = serial postProcess of the reconstructed times"
+else
+    fail "parallel rows differ from serial ($case/parallel/parallel.dat, serial.dat)"
+    diff parallel.dat serial.dat | head -6
+fi
+cd .. || exit 1
 
 finish
