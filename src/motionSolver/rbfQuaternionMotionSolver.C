@@ -587,12 +587,31 @@ void Foam::rbfQuaternionMotionSolver::setUp()
     }
     freePoints_.transfer(free);
 
-    rbfq::PointArray freeArray(freePoints_.size(), 3);
+    // The positions to evaluate: in 2D the front and back points of a
+    // column project onto one position, evaluated once
+    std::vector<std::tuple<scalar, scalar, scalar, label>> keyed;
+    keyed.reserve(freePoints_.size());
     forAll(freePoints_, i)
     {
         const point p(project(points0()[freePoints_[i]]));
-        freeArray.row(i) << p.x(), p.y(), p.z();
+        keyed.push_back(std::make_tuple(p.x(), p.y(), p.z(), label(i)));
     }
+    std::sort(keyed.begin(), keyed.end());
+    freeToUnique_.setSize(freePoints_.size());
+    DynamicList<point> unique(freePoints_.size());
+    for (std::size_t k = 0; k < keyed.size(); ++k)
+    {
+        const point p
+        (
+            std::get<0>(keyed[k]), std::get<1>(keyed[k]), std::get<2>(keyed[k])
+        );
+        if (unique.empty() || unique.last() != p)
+        {
+            unique.append(p);
+        }
+        freeToUnique_[std::get<3>(keyed[k])] = unique.size() - 1;
+    }
+    const rbfq::PointArray freeArray(rbfqConvert::toArray(unique));
 
     try
     {
@@ -630,7 +649,9 @@ void Foam::rbfQuaternionMotionSolver::setUp()
     Info<< ", solver " << motion_->interpolator().solverName().c_str()
         << ", condition estimate "
         << sig(motion_->interpolator().conditionEstimate(), 2).c_str()
-        << (emptyDir_ >= 0 ? ", 2D" : ", 3D")
+        << ", " << returnReduce(motion_->nPoints(), sumOp<label>())
+        << " positions evaluated"
+        << (emptyDir_ >= 0 ? " (2D)" : " (3D)")
         << ", set-up time " << sig(timer.elapsedTime()).c_str() << " s"
         << endl;
 }
@@ -805,7 +826,7 @@ void Foam::rbfQuaternionMotionSolver::solve()
     }
 
     // Interior points
-    rbfq::PointArray freeDisp(freePoints_.size(), 3);
+    rbfq::PointArray freeDisp(motion_->nPoints(), 3);
     rbfq::MeshMotion::Timings timings;
     try
     {
@@ -821,7 +842,8 @@ void Foam::rbfQuaternionMotionSolver::solve()
 
     forAll(freePoints_, i)
     {
-        vector v(freeDisp(i, 0), freeDisp(i, 1), freeDisp(i, 2));
+        const label u = freeToUnique_[i];
+        vector v(freeDisp(u, 0), freeDisp(u, 1), freeDisp(u, 2));
         if (emptyDir_ >= 0)
         {
             v[emptyDir_] = 0;

@@ -181,6 +181,10 @@ class rbfQuaternionMotionSolver
         //- The points this processor moves (not on moving/static patches)
         labelList freePoints_;
 
+        //- For each free point, its position among those evaluated (in 2D
+        //  the front and back points of a column share one)
+        labelList freeToUnique_;
+
         //- The core's computation
         std::unique_ptr<rbfq::MeshMotion> motion_;
 

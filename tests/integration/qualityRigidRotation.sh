@@ -2,8 +2,8 @@
 #------------------------------------------------------------------------------
 # A rigid rotation of the whole mesh leaves every metric unchanged, through
 # the function object in a run: moveDynamicMesh with a solidBody rotation
-# of the whole mesh (a distorted 3D hexahedral block about (1 1 1), and a
-# 2D block of triangles and quadrilaterals about z), 20 steps of 10 degrees.
+# of the whole mesh (a distorted, graded 3D hexahedral block about (1 1 1),
+# and a one-cell-thick 2D block about z), 20 steps of 10 degrees.
 # Every row of the table must equal the start time's (|difference| < 1e-9),
 # with no inverted cell, and the fSizeShape field written at the last time
 # must equal the one written at the first write time.
@@ -87,6 +87,15 @@ EOF
 checkRows()
 {
     local name="$1" table=postProcessing/quality/0/meshQualityMetrics.dat
+    # The mesh did move
+    if [ -f 2/polyMesh/points ] && ! cmp -s \
+        <(sed -n '/^(/,$p' constant/polyMesh/points) \
+        <(sed -n '/^(/,$p' 2/polyMesh/points)
+    then
+        pass "$name: the mesh rotated"
+    else
+        fail "$name: the mesh did not move"
+    fi
     if awk '!/^#/ {
                 n++
                 if (n == 1) { for (i = 2; i <= NF; i++) r[i] = $i; nf = NF; next }
@@ -132,18 +141,18 @@ else
     fail "3D hexahedra: moveDynamicMesh (see $PWD/log.moveDynamicMesh)"
 fi
 
-# 2D: quadrilaterals, with half of them cut into triangles, about z
-makeCase "$top/mixed2D" "(0 0 1)" 0.1 1 empty
-blockMesh > log.blockMesh 2>&1 || { fail "mixed2D: blockMesh"; finish; }
-# The triangles: the same block cut into prisms by extrudeMesh would need a
-# surface; simpler: keep quadrilaterals here (2D triangles are covered by
-# the unit tests and qualityVtk)
+# 2D quadrilaterals, rotated in their plane (2D triangles: unit tests)
+makeCase "$top/quad2D" "(0 0 1)" 0.1 1 empty
+blockMesh > log.blockMesh 2>&1 || { fail "quad2D: blockMesh"; finish; }
 if moveDynamicMesh > log.moveDynamicMesh 2>&1
 then
     checkRows "2D quadrilaterals"
-    grep -q "2D: 20 through their in-plane faces" log.moveDynamicMesh \
-        && pass "2D quadrilaterals: measured as 2D" \
-        || fail "2D quadrilaterals: not measured as 2D"
+    if grep -q "2D: 20 through their in-plane faces" log.moveDynamicMesh
+    then
+        pass "2D quadrilaterals: measured as 2D"
+    else
+        fail "2D quadrilaterals: not measured as 2D"
+    fi
 else
     fail "2D: moveDynamicMesh (see $PWD/log.moveDynamicMesh)"
 fi
