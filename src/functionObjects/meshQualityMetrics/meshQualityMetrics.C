@@ -20,7 +20,6 @@ License
 #include "MinMax.H"
 #include "OStringStream.H"
 
-#include <string>
 #include <utility>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -164,8 +163,10 @@ void Foam::functionObjects::meshQualityMetrics::build
     {
         ++nKind[quality_->kind(celli)];
     }
-    Pstream::listCombineGather(nKind, plusEqOp<label>());
-    Pstream::listCombineScatter(nKind);
+    for (label& n : nKind)
+    {
+        reduce(n, sumOp<label>());
+    }
     reduce(nPlane, sumOp<label>());
 
     Log << type() << ' ' << name() << ": "
@@ -277,7 +278,7 @@ Foam::functionObjects::meshQualityMetrics::statistics
 
 bool Foam::functionObjects::meshQualityMetrics::hasAngle() const
 {
-    return angle_.valid() || omega_.valid();
+    return bool(angle_) || bool(omega_);
 }
 
 
@@ -286,11 +287,11 @@ Foam::scalar Foam::functionObjects::meshQualityMetrics::angle
     const scalar t
 ) const
 {
-    if (angle_.valid())
+    if (angle_)
     {
         return angle_->value(t);
     }
-    if (omega_.valid())
+    if (omega_)
     {
         return radToDeg(omega_->integrate(0, t));
     }
@@ -549,8 +550,8 @@ bool Foam::functionObjects::meshQualityMetrics::read(const dictionary& dict)
             << exit(FatalIOError);
     }
 
-    angle_.clear();
-    omega_.clear();
+    angle_.reset(nullptr);
+    omega_.reset(nullptr);
     if (dict.found("angle") && dict.found("omega"))
     {
         FatalIOErrorInFunction(dict)
