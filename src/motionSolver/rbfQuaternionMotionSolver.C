@@ -242,6 +242,26 @@ void Foam::rbfQuaternionMotionSolver::readPatches()
         }
     }
 
+    // A motion from pointDisplacement needs a condition that sets values
+    forAll(movingPatchIDs_, m)
+    {
+        const pointPatchVectorField& ppf =
+            pointDisplacement_.boundaryField()[movingPatchIDs_[m]];
+        if (!patchMotions_.set(m) && !isA<valuePointPatchVectorField>(ppf))
+        {
+            FatalIOErrorInFunction(d)
+                << "rbfQuaternion: moving patch '" << movingNames[m]
+                << "' has no motion in 'movingPatches' and its condition in "
+                << pointDisplacement_.name() << " is '" << ppf.type()
+                << "', which sets no displacement." << nl
+                << "Give the patch a solidBodyMotionFunction here, or a"
+                << " value condition (fixedValue, uniformFixedValue,"
+                << " solidBodyMotionDisplacement, ...) in "
+                << pointDisplacement_.name() << "." << nl
+                << exit(FatalIOError);
+        }
+    }
+
     // Static patches: given, or every other non-constraint patch
     if (d.found("staticPatches"))
     {

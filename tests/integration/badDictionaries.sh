@@ -115,5 +115,14 @@ grep -q "Gaussian" log.bad.singularSystem && grep -q "regularization" log.bad.si
 badCase unknownMotionFunction "solidBodyMotionFunction|Unknown" \
     "movingPatches/leaf/solidBodyMotionFunction|-set|spinningMotion"
 
+# A moving patch whose motion should come from pointDisplacement, but whose
+# condition there sets none
+cp 0/pointDisplacement pointDisplacement.good
+foamDictionary 0/pointDisplacement -entry boundaryField/leaf/type \
+    -set zeroGradient >/dev/null 2>&1
+badCase motionlessCondition "condition in pointDisplacement is 'zeroGradient'" \
+    "movingPatches|-set|(leaf)"
+cp pointDisplacement.good 0/pointDisplacement
+
 cp dynamicMeshDict.good constant/dynamicMeshDict
 finish
