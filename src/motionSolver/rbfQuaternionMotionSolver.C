@@ -765,20 +765,37 @@ void Foam::rbfQuaternionMotionSolver::solve()
     {
         localPatchDisp[m] = patchDisplacement(m);
 
-        List<pointField> procDisp(nProcs);
-        procDisp[myProc] = localPatchDisp[m];
-        Pstream::gatherList(procDisp);
-        Pstream::scatterList(procDisp);
-
-        std::vector<rbfq::PointArray> pieces;
-        forAll(procDisp, proci)
+        if (patchMotions_.set(m))
         {
-            pieces.push_back(rbfqConvert::toArray(procDisp[proci]));
+            // A solid-body motion moves the gathered surface directly
+            const tmp<pointField> tsp
+            (
+                rbfqConvert::toField(surfaces_[m].points())
+            );
+            surfaceDisp[m] = rbfqConvert::toArray
+            (
+                transformPoints(patchMotions_[m].transformation(), tsp())
+              - tsp()
+            );
         }
-        surfaceDisp[m] = rbfq::BoundarySurface::mergedPositions
-        (
-            pieces, pieceToMerged_[m], surfaces_[m].size()
-        );
+        else
+        {
+            // A condition's values are local: gather them
+            List<pointField> procDisp(nProcs);
+            procDisp[myProc] = localPatchDisp[m];
+            Pstream::gatherList(procDisp);
+            Pstream::scatterList(procDisp);
+
+            std::vector<rbfq::PointArray> pieces;
+            forAll(procDisp, proci)
+            {
+                pieces.push_back(rbfqConvert::toArray(procDisp[proci]));
+            }
+            surfaceDisp[m] = rbfq::BoundarySurface::mergedPositions
+            (
+                pieces, pieceToMerged_[m], surfaces_[m].size()
+            );
+        }
         if (emptyDir_ >= 0)
         {
             surfaceDisp[m].col(emptyDir_).setZero();
