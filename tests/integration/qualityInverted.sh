@@ -14,6 +14,8 @@
 #------------------------------------------------------------------------------
 # shellcheck disable=SC1091
 . "$(dirname "$0")/testFunctions"
+# shellcheck disable=SC1091
+. "$(dirname "$0")/qualityFunctions"
 
 top="$RBFQ_TEST_DIR/qualityInverted"
 rm -rf "$top"; mkdir -p "$top"
@@ -22,58 +24,19 @@ rm -rf "$top"; mkdir -p "$top"
 writeSystem()
 {
     mkdir -p system constant 0
-    cat > system/controlDict <<'EOF'
-FoamFile { version 2.0; format ascii; class dictionary; object controlDict; }
-application     postProcess;
-startFrom       startTime;
-startTime       0;
-stopAt          endTime;
-endTime         1;
-deltaT          1;
-writeControl    timeStep;
-writeInterval   1;
-writeFormat     ascii;
-writePrecision  12;
-timeFormat      general;
-timePrecision   6;
-functions
-{
-    quality
-    {
-        type            meshQualityMetrics;
-        libs            ("librbfQuaternionFunctionObjects.so");
+    writeQualityControlDict postProcess 1 1 1 12 <<'EOF'
         writeFields     true;
-    }
-}
 EOF
-    cat > system/fvSchemes <<'EOF'
-FoamFile { version 2.0; format ascii; class dictionary; object fvSchemes; }
-ddtSchemes { default Euler; }
-gradSchemes { default Gauss linear; }
-divSchemes { default none; }
-laplacianSchemes { default Gauss linear corrected; }
-interpolationSchemes { default linear; }
-snGradSchemes { default corrected; }
-EOF
-    cat > system/fvSolution <<'EOF'
-FoamFile { version 2.0; format ascii; class dictionary; object fvSolution; }
-EOF
+    writeFvFiles
 }
 
 # Hexahedra on [0,1]^3 (3D) or a one-cell-thick square (2D)
 writeBlockMesh()
 {
     local nz="$1" z="$2" front="$3"
-    cat > system/blockMeshDict <<EOF
-FoamFile { version 2.0; format ascii; class dictionary; object blockMeshDict; }
-vertices ((0 0 0) (1 0 0) (1 1 0) (0 1 0) (0 0 $z) (1 0 $z) (1 1 $z) (0 1 $z));
-blocks (hex (0 1 2 3 4 5 6 7) (6 6 $nz) simpleGrading (1 1 1));
-boundary
-(
-    walls { type wall; faces ((0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2)); }
-    frontAndBack { type $front; faces ((0 3 2 1) (4 5 6 7)); }
-);
-EOF
+    writeHexBlockMesh \
+        "(0 0 0) (1 0 0) (1 1 0) (0 1 0) (0 0 $z) (1 0 $z) (1 1 $z) (0 1 $z)" \
+        "(6 6 $nz) simpleGrading (1 1 1)" "$front"
 }
 
 # Deform the mesh of constant/polyMesh into <time>/polyMesh/points:
@@ -187,21 +150,30 @@ compareCounts()
     fi
 }
 
+# Deform the case's mesh at random into time 1 and mirrored about x = 0.35
+# into time 2, and compare the counts:
+#   deformAndCompare name planar seed n amplitude
+deformAndCompare()
+{
+    perturb 1 random "$2" "$3" "$4" "$5"
+    perturb 2 mirror "$2" 0.35
+    compareCounts "$1"
+}
+
+# A blockMesh case: blockCase name dir nz z frontType planar seed n amplitude
+blockCase()
+{
+    mkdir -p "$2" && cd "$2" || exit 1
+    writeSystem; writeBlockMesh "$3" "$4" "$5"
+    blockMesh > log.blockMesh 2>&1 || { fail "$1: blockMesh"; finish; }
+    deformAndCompare "$1" "$6" "$7" "$8" "$9"
+}
+
 # 3D hexahedra
-mkdir -p "$top/hex" && cd "$top/hex" || exit 1
-writeSystem; writeBlockMesh 6 1 patch
-blockMesh > log.blockMesh 2>&1 || { fail "hex: blockMesh"; finish; }
-perturb 1 random 0 1 12 0.25
-perturb 2 mirror 0 0.35
-compareCounts "hexahedra"
+blockCase "hexahedra" "$top/hex" 6 1 patch 0 1 12 0.25
 
 # 2D quadrilaterals, one cell thick
-mkdir -p "$top/quad2D" && cd "$top/quad2D" || exit 1
-writeSystem; writeBlockMesh 1 0.1 empty
-blockMesh > log.blockMesh 2>&1 || { fail "quad2D: blockMesh"; finish; }
-perturb 1 random 1 2 6 0.3
-perturb 2 mirror 1 0.35
-compareCounts "2D quadrilaterals"
+blockCase "2D quadrilaterals" "$top/quad2D" 1 0.1 empty 1 2 6 0.3
 if grep -q "2D: 36 through their in-plane faces" log.postProcess
 then
     pass "2D quadrilaterals: measured through the in-plane faces"
@@ -224,18 +196,14 @@ EOF
     if gmsh -3 -format msh2 -o box.msh box.geo > log.gmsh 2>&1 \
         && gmshToFoam box.msh > log.gmshToFoam 2>&1
     then
-        perturb 1 random 0 3 6 0.2
-        perturb 2 mirror 0 0.35
-        compareCounts "tetrahedra"
+        deformAndCompare "tetrahedra" 0 3 6 0.2
 
         mkdir -p "$top/poly" && cd "$top/poly" || exit 1
         writeSystem
         cp -r ../tet/constant .
         if polyDualMesh 80 -overwrite > log.polyDualMesh 2>&1
         then
-            perturb 1 random 0 4 40 0.3
-            perturb 2 mirror 0 0.35
-            compareCounts "polyhedra (polyDualMesh)"
+            deformAndCompare "polyhedra (polyDualMesh)" 0 4 40 0.3
         else
             fail "polyDualMesh (see $PWD/log.polyDualMesh)"
         fi

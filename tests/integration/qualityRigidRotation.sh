@@ -10,6 +10,8 @@
 #------------------------------------------------------------------------------
 # shellcheck disable=SC1091
 . "$(dirname "$0")/testFunctions"
+# shellcheck disable=SC1091
+. "$(dirname "$0")/qualityFunctions"
 
 top="$RBFQ_TEST_DIR/qualityRigidRotation"
 rm -rf "$top"; mkdir -p "$top"
@@ -20,58 +22,16 @@ makeCase()
     local dir="$1" axis="$2" z="$3" nz="$4" front="$5"
     mkdir -p "$dir/system" "$dir/constant" "$dir/0"
     cd "$dir" || exit 1
-    cat > system/blockMeshDict <<EOF
-FoamFile { version 2.0; format ascii; class dictionary; object blockMeshDict; }
-vertices
-(
-    (0 0 0) (1 0 0) (1.3 1 0) (0.2 0.8 0)
-    (0 0 $z) (1 0 $z) (1.3 1 $z) (0.2 0.8 $z)
-);
-blocks (hex (0 1 2 3 4 5 6 7) (5 4 $nz) simpleGrading (2 0.5 1));
-boundary
-(
-    walls { type wall; faces ((0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2)); }
-    frontAndBack { type $front; faces ((0 3 2 1) (4 5 6 7)); }
-);
-EOF
-    cat > system/controlDict <<'EOF'
-FoamFile { version 2.0; format ascii; class dictionary; object controlDict; }
-application     moveDynamicMesh;
-startFrom       startTime;
-startTime       0;
-stopAt          endTime;
-endTime         2;
-deltaT          0.1;
-writeControl    timeStep;
-writeInterval   5;
-writeFormat     ascii;
-writePrecision  15;
-timeFormat      general;
-timePrecision   6;
-functions
-{
-    quality
-    {
-        type            meshQualityMetrics;
-        libs            ("librbfQuaternionFunctionObjects.so");
+    writeHexBlockMesh \
+        "(0 0 0) (1 0 0) (1.3 1 0) (0.2 0.8 0)
+         (0 0 $z) (1 0 $z) (1.3 1 $z) (0.2 0.8 $z)" \
+        "(5 4 $nz) simpleGrading (2 0.5 1)" "$front"
+    writeQualityControlDict moveDynamicMesh 2 0.1 5 15 <<'EOF'
         writePrecision  15;
         patches         (walls);
         distance        0.2;
-    }
-}
 EOF
-    cat > system/fvSchemes <<'EOF'
-FoamFile { version 2.0; format ascii; class dictionary; object fvSchemes; }
-ddtSchemes { default Euler; }
-gradSchemes { default Gauss linear; }
-divSchemes { default none; }
-laplacianSchemes { default Gauss linear corrected; }
-interpolationSchemes { default linear; }
-snGradSchemes { default corrected; }
-EOF
-    cat > system/fvSolution <<'EOF'
-FoamFile { version 2.0; format ascii; class dictionary; object fvSolution; }
-EOF
+    writeFvFiles
     cat > constant/dynamicMeshDict <<EOF
 FoamFile { version 2.0; format ascii; class dictionary; object dynamicMeshDict; }
 dynamicFvMesh   dynamicMotionSolverFvMesh;
@@ -131,30 +91,32 @@ EOF
     fi
 }
 
+# Make, mesh, run and check a case: runCase name dir axis z nz frontType
+runCase()
+{
+    local name="$1"
+    makeCase "$2" "$3" "$4" "$5" "$6"
+    blockMesh > log.blockMesh 2>&1 || { fail "$name: blockMesh"; finish; }
+    if ! moveDynamicMesh > log.moveDynamicMesh 2>&1
+    then
+        fail "$name: moveDynamicMesh (see $PWD/log.moveDynamicMesh)"
+        return 1
+    fi
+    checkRows "$name"
+}
+
 # 3D hexahedra, rotated about (1 1 1)
-makeCase "$top/hex" "(1 1 1)" 0.7 3 wall
-blockMesh > log.blockMesh 2>&1 || { fail "hex: blockMesh"; finish; }
-if moveDynamicMesh > log.moveDynamicMesh 2>&1
-then
-    checkRows "3D hexahedra"
-else
-    fail "3D hexahedra: moveDynamicMesh (see $PWD/log.moveDynamicMesh)"
-fi
+runCase "3D hexahedra" "$top/hex" "(1 1 1)" 0.7 3 wall
 
 # 2D quadrilaterals, rotated in their plane (2D triangles: unit tests)
-makeCase "$top/quad2D" "(0 0 1)" 0.1 1 empty
-blockMesh > log.blockMesh 2>&1 || { fail "quad2D: blockMesh"; finish; }
-if moveDynamicMesh > log.moveDynamicMesh 2>&1
+if runCase "2D quadrilaterals" "$top/quad2D" "(0 0 1)" 0.1 1 empty
 then
-    checkRows "2D quadrilaterals"
     if grep -q "2D: 20 through their in-plane faces" log.moveDynamicMesh
     then
         pass "2D quadrilaterals: measured as 2D"
     else
         fail "2D quadrilaterals: not measured as 2D"
     fi
-else
-    fail "2D: moveDynamicMesh (see $PWD/log.moveDynamicMesh)"
 fi
 
 finish

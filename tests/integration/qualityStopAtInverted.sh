@@ -17,6 +17,8 @@
 #------------------------------------------------------------------------------
 # shellcheck disable=SC1091
 . "$(dirname "$0")/testFunctions"
+# shellcheck disable=SC1091
+. "$(dirname "$0")/qualityFunctions"
 
 case="$RBFQ_TEST_DIR/qualityStopAtInverted"
 rm -rf "$case"; mkdir -p "$case/system" "$case/constant" "$case/0"
@@ -50,46 +52,16 @@ boundary
     }
 );
 EOF
-cat > system/controlDict <<'EOF'
-FoamFile { version 2.0; format ascii; class dictionary; object controlDict; }
-application     moveDynamicMesh;
-startFrom       startTime;
-startTime       0;
-stopAt          endTime;
-endTime         30;
-deltaT          0.1;
-writeControl    timeStep;
-writeInterval   25;
-writeFormat     ascii;
-writePrecision  10;
-timeFormat      general;
-timePrecision   6;
-runTimeModifiable false;
-functions
-{
-    quality
-    {
-        type            meshQualityMetrics;
-        libs            ("librbfQuaternionFunctionObjects.so");
+writeQualityControlDict moveDynamicMesh 30 0.1 25 10 \
+    "runTimeModifiable false;" <<'EOF'
         patches         (inner);
         distance        0.3;
         stopAtInverted  true;
         omega           constant 0.17453292519943295;   // 10 deg/s
         writePrecision  10;
-    }
-}
 EOF
-cat > system/fvSchemes <<'EOF'
-FoamFile { version 2.0; format ascii; class dictionary; object fvSchemes; }
-ddtSchemes { default Euler; }
-gradSchemes { default Gauss linear; }
-divSchemes { default none; }
-laplacianSchemes { default Gauss linear corrected; }
-interpolationSchemes { default linear; }
-snGradSchemes { default corrected; }
-EOF
-cat > system/fvSolution <<'EOF'
-FoamFile { version 2.0; format ascii; class dictionary; object fvSolution; }
+writeFvFiles
+cat >> system/fvSolution <<'EOF'
 solvers
 {
     "cellDisplacement.*"

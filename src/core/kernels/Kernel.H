@@ -40,6 +40,31 @@ Usage
     double phi = k->value(0.5);
     \endverbatim
 
+    Adding a kernel: a class with its static typeName() and its formula,
+    based on kernels::CompactKernelOf (phi of xi = r/Rs, see
+    CompactKernel.H) or kernels::GlobalKernelOf (phi of eps and r, see
+    GlobalKernel.H), which implement value(), the batched values() (the
+    formula inlined, no virtual call per element) and name(); its .C
+    registers it with RBFQ_ADD_KERNEL (no semicolon after it):
+    \verbatim
+    // myKernel.H
+    class myKernel : public rbfq::kernels::CompactKernelOf<myKernel>
+    {
+    public:
+        static std::string typeName() { return "myKernel"; }
+        static double ofXi(double xi) { return (1 - xi)*(1 - xi); }
+        explicit myKernel(const rbfq::KernelParameters& params)
+        :
+            CompactKernelOf<myKernel>(params)
+        {}
+    };
+
+    // myKernel.C
+    #include "myKernel.H"
+    RBFQ_ADD_KERNEL(myKernel)
+    \endverbatim
+    A user library (libs (...)) registers its kernels the same way.
+
     \table
         Property       | Description                     | Type   | Reqd | Deflt
         kernel         | kernel name (see names())       | word   | yes  |
@@ -61,6 +86,30 @@ SourceFiles
 #include <memory>
 #include <string>
 #include <vector>
+
+// * * * * * * * * * * * * * * * * Macros  * * * * * * * * * * * * * * * * //
+
+//- Paste two tokens after expanding them (RBFQ_ADD_KERNEL, RBFQ_ADD_WEIGHT)
+#ifndef RBFQ_CONCAT
+#define RBFQ_CONCAT_(a, b) a##b
+#define RBFQ_CONCAT(a, b) RBFQ_CONCAT_(a, b)
+#endif
+
+//- Register the kernel class Type (a qualified name if need be) in
+//  rbfq::Kernel::registry under Type::typeName(): an anonymous-namespace
+//  Registration object.  At namespace scope in the kernel's .C, without a
+//  semicolon after it.
+#define RBFQ_ADD_KERNEL(Type)                                                 \
+    namespace                                                                 \
+    {                                                                         \
+        const ::rbfq::Kernel::registry::Registration                          \
+        RBFQ_CONCAT(addToKernels, __LINE__)                                   \
+        (                                                                     \
+            Type::typeName(),                                                 \
+            &::rbfq::Kernel::make<Type>                                       \
+        );                                                                    \
+    }
+
 
 namespace rbfq
 {

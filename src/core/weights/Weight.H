@@ -39,6 +39,13 @@ Usage
     \endtable
     maxDistance (d_max) is not a user setting: the solver computes it.
 
+    Adding a weight: a class derived from Weight implementing type() and
+    value(), registered in its .C with RBFQ_ADD_WEIGHT (no semicolon after
+    it):
+    \verbatim
+    RBFQ_ADD_WEIGHT(rbfq::WendlandC2Weight, "WendlandC2")
+    \endverbatim
+
 SourceFiles
     Weight.C
 
@@ -53,6 +60,30 @@ SourceFiles
 #include <memory>
 #include <string>
 #include <vector>
+
+// * * * * * * * * * * * * * * * * Macros  * * * * * * * * * * * * * * * * //
+
+//- Paste two tokens after expanding them (RBFQ_ADD_KERNEL, RBFQ_ADD_WEIGHT)
+#ifndef RBFQ_CONCAT
+#define RBFQ_CONCAT_(a, b) a##b
+#define RBFQ_CONCAT(a, b) RBFQ_CONCAT_(a, b)
+#endif
+
+//- Register the weight class Type (a qualified name if need be) under the
+//  name Name in rbfq::Weight::WeightRegistry: an anonymous-namespace
+//  Registration object.  At namespace scope in the weight's .C, without a
+//  semicolon after it.
+#define RBFQ_ADD_WEIGHT(Type, Name)                                           \
+    namespace                                                                 \
+    {                                                                         \
+        const ::rbfq::Weight::WeightRegistry::Registration                    \
+        RBFQ_CONCAT(addToWeights, __LINE__)                                   \
+        (                                                                     \
+            Name,                                                             \
+            &::rbfq::Weight::make<Type>                                       \
+        );                                                                    \
+    }
+
 
 namespace rbfq
 {
@@ -113,6 +144,13 @@ public:
 
     //- The table of weighting functions
     typedef Registry<Weight, WeightParameters> WeightRegistry;
+
+    //- A factory for WeightRegistry::Registration: new W(params)
+    template<class W>
+    static std::unique_ptr<Weight> make(const WeightParameters& params)
+    {
+        return std::unique_ptr<Weight>(new W(params));
+    }
 
 
     // Constructors

@@ -36,19 +36,8 @@ namespace kernels
 
 class CTPSC0
 :
-    public CompactKernel
+    public CompactKernelOf<CTPSC0>
 {
-    // Private Member Functions
-
-        //- phi as a function of xi, for 0 <= xi < 1
-        inline double ofXi(double xi) const
-        {
-            const double t = 1 - xi;
-            const double t2 = t*t;
-            return t2*t2*t;
-        }
-
-
 public:
 
     //- The registered name
@@ -57,24 +46,23 @@ public:
         return "CTPSC0";
     }
 
+    //- phi as a function of xi, for 0 <= xi < 1
+    static double ofXi(double xi)
+    {
+        const double t = 1 - xi;
+        const double t2 = t*t;
+        return t2*t2*t;
+    }
+
 
     // Constructors
 
         //- Construct from the parameters (InputError if the one it reads is
         //  invalid)
-        explicit CTPSC0(const KernelParameters& params);
-
-
-    // Member Functions
-
-        //- phi at distance r
-        double value(double r) const override;
-
-        //- The batched form (inlined loop)
-        void values(const double* r, double* phi, int n) const override;
-
-        //- "CTPSC0"
-        std::string name() const override;
+        explicit CTPSC0(const KernelParameters& params)
+        :
+            CompactKernelOf<CTPSC0>(params)
+        {}
 };
 
 } // End namespace kernels

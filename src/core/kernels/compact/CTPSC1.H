@@ -37,21 +37,8 @@ namespace kernels
 
 class CTPSC1
 :
-    public CompactKernel
+    public CompactLogKernelOf<CTPSC1>
 {
-    // Private Member Functions
-
-        //- phi as a function of xi, for 0 <= xi < 1
-        inline double ofXi(double xi) const
-        {
-            const double lg = xi > 0 ? std::log(xi) : 0;
-            return
-                1
-              + xi*xi
-               *(80.0/3.0 + xi*(-40 + xi*(15 - 8.0/3.0*xi)) + 20*lg);
-        }
-
-
 public:
 
     //- The registered name
@@ -60,25 +47,36 @@ public:
         return "CTPSC1";
     }
 
+    //- phi as a function of xi, for 0 <= xi < 1
+    static double ofXi(double xi)
+    {
+        const double lg = xi > 0 ? std::log(xi) : 0;
+        return
+            1
+          + xi*xi
+           *(80.0/3.0 + xi*(-40 + xi*(15 - 8.0/3.0*xi)) + 20*lg);
+    }
+
+    //- The same for Eigen arrays: phi = the formula of xi and lg = log xi
+    //  (0 at xi = 0), for 0 <= xi < 1 (CompactLogKernelOf::values)
+    template<class Xi, class Lg, class Phi>
+    static void ofXiArray(const Xi& xi, const Lg& lg, Phi& phi)
+    {
+        phi =
+            1
+          + xi.square()
+           *(80.0/3.0 + xi*(-40 + xi*(15 - 8.0/3.0*xi)) + 20*lg);
+    }
+
 
     // Constructors
 
         //- Construct from the parameters (InputError if the one it reads is
         //  invalid)
-        explicit CTPSC1(const KernelParameters& params);
-
-
-    // Member Functions
-
-        //- phi at distance r
-        double value(double r) const override;
-
-        //- The batched form (vectorized Eigen array expression; agrees
-        //  with value() to round-off)
-        void values(const double* r, double* phi, int n) const override;
-
-        //- "CTPSC1"
-        std::string name() const override;
+        explicit CTPSC1(const KernelParameters& params)
+        :
+            CompactLogKernelOf<CTPSC1>(params)
+        {}
 };
 
 } // End namespace kernels

@@ -37,18 +37,8 @@ namespace kernels
 
 class CTPSC2b
 :
-    public CompactKernel
+    public CompactLogKernelOf<CTPSC2b>
 {
-    // Private Member Functions
-
-        //- phi as a function of xi, for 0 <= xi < 1
-        inline double ofXi(double xi) const
-        {
-            const double lg = xi > 0 ? std::log(xi) : 0;
-            return 1 + xi*xi*(-20 + xi*(80 + xi*(-45 - 16*xi)) + 60*xi*xi*lg);
-        }
-
-
 public:
 
     //- The registered name
@@ -57,25 +47,33 @@ public:
         return "CTPSC2b";
     }
 
+    //- phi as a function of xi, for 0 <= xi < 1
+    static double ofXi(double xi)
+    {
+        const double lg = xi > 0 ? std::log(xi) : 0;
+        return 1 + xi*xi*(-20 + xi*(80 + xi*(-45 - 16*xi)) + 60*xi*xi*lg);
+    }
+
+    //- The same for Eigen arrays: phi = the formula of xi and lg = log xi
+    //  (0 at xi = 0), for 0 <= xi < 1 (CompactLogKernelOf::values)
+    template<class Xi, class Lg, class Phi>
+    static void ofXiArray(const Xi& xi, const Lg& lg, Phi& phi)
+    {
+        phi =
+            1
+          + xi.square()
+           *(-20 + xi*(80 + xi*(-45 - 16*xi)) + 60*xi.square()*lg);
+    }
+
 
     // Constructors
 
         //- Construct from the parameters (InputError if the one it reads is
         //  invalid)
-        explicit CTPSC2b(const KernelParameters& params);
-
-
-    // Member Functions
-
-        //- phi at distance r
-        double value(double r) const override;
-
-        //- The batched form (vectorized Eigen array expression; agrees
-        //  with value() to round-off)
-        void values(const double* r, double* phi, int n) const override;
-
-        //- "CTPSC2b"
-        std::string name() const override;
+        explicit CTPSC2b(const KernelParameters& params)
+        :
+            CompactLogKernelOf<CTPSC2b>(params)
+        {}
 };
 
 } // End namespace kernels

@@ -36,18 +36,8 @@ namespace kernels
 
 class WendlandC0
 :
-    public CompactKernel
+    public CompactKernelOf<WendlandC0>
 {
-    // Private Member Functions
-
-        //- phi as a function of xi, for 0 <= xi < 1
-        inline double ofXi(double xi) const
-        {
-            const double t = 1 - xi;
-            return t*t;
-        }
-
-
 public:
 
     //- The registered name
@@ -56,24 +46,22 @@ public:
         return "WendlandC0";
     }
 
+    //- phi as a function of xi, for 0 <= xi < 1
+    static double ofXi(double xi)
+    {
+        const double t = 1 - xi;
+        return t*t;
+    }
+
 
     // Constructors
 
         //- Construct from the parameters (InputError if the one it reads is
         //  invalid)
-        explicit WendlandC0(const KernelParameters& params);
-
-
-    // Member Functions
-
-        //- phi at distance r
-        double value(double r) const override;
-
-        //- The batched form (inlined loop)
-        void values(const double* r, double* phi, int n) const override;
-
-        //- "WendlandC0"
-        std::string name() const override;
+        explicit WendlandC0(const KernelParameters& params)
+        :
+            CompactKernelOf<WendlandC0>(params)
+        {}
 };
 
 } // End namespace kernels

@@ -36,19 +36,8 @@ namespace kernels
 
 class WendlandC2
 :
-    public CompactKernel
+    public CompactKernelOf<WendlandC2>
 {
-    // Private Member Functions
-
-        //- phi as a function of xi, for 0 <= xi < 1
-        inline double ofXi(double xi) const
-        {
-            const double t = 1 - xi;
-            const double t2 = t*t;
-            return t2*t2*(4*xi + 1);
-        }
-
-
 public:
 
     //- The registered name
@@ -57,24 +46,23 @@ public:
         return "WendlandC2";
     }
 
+    //- phi as a function of xi, for 0 <= xi < 1
+    static double ofXi(double xi)
+    {
+        const double t = 1 - xi;
+        const double t2 = t*t;
+        return t2*t2*(4*xi + 1);
+    }
+
 
     // Constructors
 
         //- Construct from the parameters (InputError if the one it reads is
         //  invalid)
-        explicit WendlandC2(const KernelParameters& params);
-
-
-    // Member Functions
-
-        //- phi at distance r
-        double value(double r) const override;
-
-        //- The batched form (inlined loop)
-        void values(const double* r, double* phi, int n) const override;
-
-        //- "WendlandC2"
-        std::string name() const override;
+        explicit WendlandC2(const KernelParameters& params)
+        :
+            CompactKernelOf<WendlandC2>(params)
+        {}
 };
 
 } // End namespace kernels

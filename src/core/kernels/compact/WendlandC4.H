@@ -36,19 +36,8 @@ namespace kernels
 
 class WendlandC4
 :
-    public CompactKernel
+    public CompactKernelOf<WendlandC4>
 {
-    // Private Member Functions
-
-        //- phi as a function of xi, for 0 <= xi < 1
-        inline double ofXi(double xi) const
-        {
-            const double t = 1 - xi;
-            const double t2 = t*t;
-            return t2*t2*t2*((35.0/3.0*xi + 6)*xi + 1);
-        }
-
-
 public:
 
     //- The registered name
@@ -57,24 +46,23 @@ public:
         return "WendlandC4";
     }
 
+    //- phi as a function of xi, for 0 <= xi < 1
+    static double ofXi(double xi)
+    {
+        const double t = 1 - xi;
+        const double t2 = t*t;
+        return t2*t2*t2*((35.0/3.0*xi + 6)*xi + 1);
+    }
+
 
     // Constructors
 
         //- Construct from the parameters (InputError if the one it reads is
         //  invalid)
-        explicit WendlandC4(const KernelParameters& params);
-
-
-    // Member Functions
-
-        //- phi at distance r
-        double value(double r) const override;
-
-        //- The batched form (inlined loop)
-        void values(const double* r, double* phi, int n) const override;
-
-        //- "WendlandC4"
-        std::string name() const override;
+        explicit WendlandC4(const KernelParameters& params)
+        :
+            CompactKernelOf<WendlandC4>(params)
+        {}
 };
 
 } // End namespace kernels

@@ -35,17 +35,8 @@ namespace kernels
 
 class Exponential
 :
-    public GlobalKernel
+    public GlobalKernelOf<Exponential>
 {
-    // Private Member Functions
-
-        //- phi(r)
-        inline double phiOf(double r) const
-        {
-            return std::exp(-eps_*r);
-        }
-
-
 public:
 
     //- The registered name
@@ -54,25 +45,28 @@ public:
         return "exponential";
     }
 
+    //- phi(r) for the shape parameter eps
+    static double phiOf(double eps, double r)
+    {
+        return std::exp(-eps*r);
+    }
+
+    //- The same for Eigen arrays (GlobalKernelOf::values)
+    template<class R, class Phi>
+    static void phiOfArray(double eps, const R& r, Phi& phi)
+    {
+        phi = (-eps*r).exp();
+    }
+
 
     // Constructors
 
         //- Construct from the parameters (InputError if the one it reads is
         //  invalid)
-        explicit Exponential(const KernelParameters& params);
-
-
-    // Member Functions
-
-        //- phi at distance r
-        double value(double r) const override;
-
-        //- The batched form (vectorized Eigen array expression; agrees
-        //  with value() to round-off)
-        void values(const double* r, double* phi, int n) const override;
-
-        //- "exponential"
-        std::string name() const override;
+        explicit Exponential(const KernelParameters& params)
+        :
+            GlobalKernelOf<Exponential>(params)
+        {}
 };
 
 } // End namespace kernels

@@ -35,18 +35,8 @@ namespace kernels
 
 class Gaussian
 :
-    public GlobalKernel
+    public GlobalKernelOf<Gaussian>
 {
-    // Private Member Functions
-
-        //- phi(r)
-        inline double phiOf(double r) const
-        {
-            const double s = eps_*r;
-            return std::exp(-s*s);
-        }
-
-
 public:
 
     //- The registered name
@@ -55,25 +45,29 @@ public:
         return "Gaussian";
     }
 
+    //- phi(r) for the shape parameter eps
+    static double phiOf(double eps, double r)
+    {
+        const double s = eps*r;
+        return std::exp(-s*s);
+    }
+
+    //- The same for Eigen arrays (GlobalKernelOf::values)
+    template<class R, class Phi>
+    static void phiOfArray(double eps, const R& r, Phi& phi)
+    {
+        phi = (-(eps*r).square()).exp();
+    }
+
 
     // Constructors
 
         //- Construct from the parameters (InputError if the one it reads is
         //  invalid)
-        explicit Gaussian(const KernelParameters& params);
-
-
-    // Member Functions
-
-        //- phi at distance r
-        double value(double r) const override;
-
-        //- The batched form (vectorized Eigen array expression; agrees
-        //  with value() to round-off)
-        void values(const double* r, double* phi, int n) const override;
-
-        //- "Gaussian"
-        std::string name() const override;
+        explicit Gaussian(const KernelParameters& params)
+        :
+            GlobalKernelOf<Gaussian>(params)
+        {}
 };
 
 } // End namespace kernels

@@ -39,18 +39,8 @@ namespace kernels
 
 class Multiquadric
 :
-    public GlobalKernel
+    public GlobalKernelOf<Multiquadric>
 {
-    // Private Member Functions
-
-        //- phi(r)
-        inline double phiOf(double r) const
-        {
-            const double s = eps_*r;
-            return std::sqrt(1 + s*s);
-        }
-
-
 public:
 
     //- The registered name
@@ -59,28 +49,38 @@ public:
         return "multiquadric";
     }
 
+    //- phi(r) for the shape parameter eps
+    static double phiOf(double eps, double r)
+    {
+        const double s = eps*r;
+        return std::sqrt(1 + s*s);
+    }
+
+    //- The same for Eigen arrays (GlobalKernelOf::values)
+    template<class R, class Phi>
+    static void phiOfArray(double eps, const R& r, Phi& phi)
+    {
+        phi = (1 + (eps*r).square()).sqrt();
+    }
+
 
     // Constructors
 
         //- Construct from the parameters (InputError if the one it reads is
         //  invalid)
-        explicit Multiquadric(const KernelParameters& params);
+        explicit Multiquadric(const KernelParameters& params)
+        :
+            GlobalKernelOf<Multiquadric>(params)
+        {}
 
 
     // Member Functions
 
-        //- phi at distance r
-        double value(double r) const override;
-
-        //- The batched form (vectorized Eigen array expression; agrees
-        //  with value() to round-off)
-        void values(const double* r, double* phi, int n) const override;
-
-        //- "multiquadric"
-        std::string name() const override;
-
         //- true: needs the polynomial and an indefinite solve
-        bool conditionallyPositiveDefinite() const override;
+        bool conditionallyPositiveDefinite() const override
+        {
+            return true;
+        }
 };
 
 } // End namespace kernels

@@ -13,17 +13,7 @@ License
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
-namespace
-{
-
-//- Self-registration in the kernel table
-const rbfq::Kernel::registry::Registration addToKernels
-(
-    rbfq::kernels::ThinPlateSpline::typeName(),
-    &rbfq::Kernel::make<rbfq::kernels::ThinPlateSpline>
-);
-
-} // End anonymous namespace
+RBFQ_ADD_KERNEL(rbfq::kernels::ThinPlateSpline)
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //

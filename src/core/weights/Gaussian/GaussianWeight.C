@@ -10,26 +10,9 @@ License
 #include <algorithm>
 #include <cmath>
 
-namespace
-{
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
-//- Factory for the registry
-std::unique_ptr<rbfq::Weight> makeGaussianWeight
-(
-    const rbfq::WeightParameters& p
-)
-{
-    return std::unique_ptr<rbfq::Weight>(new rbfq::GaussianWeight(p));
-}
-
-//- Registration under "Gaussian"
-const rbfq::Weight::WeightRegistry::Registration addGaussianWeight
-(
-    "Gaussian",
-    &makeGaussianWeight
-);
-
-} // End anonymous namespace
+RBFQ_ADD_WEIGHT(rbfq::GaussianWeight, "Gaussian")
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //

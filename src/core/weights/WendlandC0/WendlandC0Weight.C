@@ -10,26 +10,9 @@ License
 #include <algorithm>
 #include <cmath>
 
-namespace
-{
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
-//- Factory for the registry
-std::unique_ptr<rbfq::Weight> makeWendlandC0Weight
-(
-    const rbfq::WeightParameters& p
-)
-{
-    return std::unique_ptr<rbfq::Weight>(new rbfq::WendlandC0Weight(p));
-}
-
-//- Registration under "WendlandC0"
-const rbfq::Weight::WeightRegistry::Registration addWendlandC0Weight
-(
-    "WendlandC0",
-    &makeWendlandC0Weight
-);
-
-} // End anonymous namespace
+RBFQ_ADD_WEIGHT(rbfq::WendlandC0Weight, "WendlandC0")
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //

@@ -10,26 +10,9 @@ License
 #include <algorithm>
 #include <cmath>
 
-namespace
-{
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
-//- Factory for the registry
-std::unique_ptr<rbfq::Weight> makeWendlandC2Weight
-(
-    const rbfq::WeightParameters& p
-)
-{
-    return std::unique_ptr<rbfq::Weight>(new rbfq::WendlandC2Weight(p));
-}
-
-//- Registration under "WendlandC2"
-const rbfq::Weight::WeightRegistry::Registration addWendlandC2Weight
-(
-    "WendlandC2",
-    &makeWendlandC2Weight
-);
-
-} // End anonymous namespace
+RBFQ_ADD_WEIGHT(rbfq::WendlandC2Weight, "WendlandC2")
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //

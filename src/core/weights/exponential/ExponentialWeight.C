@@ -10,26 +10,9 @@ License
 #include <algorithm>
 #include <cmath>
 
-namespace
-{
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
-//- Factory for the registry
-std::unique_ptr<rbfq::Weight> makeExponentialWeight
-(
-    const rbfq::WeightParameters& p
-)
-{
-    return std::unique_ptr<rbfq::Weight>(new rbfq::ExponentialWeight(p));
-}
-
-//- Registration under "exponential"
-const rbfq::Weight::WeightRegistry::Registration addExponentialWeight
-(
-    "exponential",
-    &makeExponentialWeight
-);
-
-} // End anonymous namespace
+RBFQ_ADD_WEIGHT(rbfq::ExponentialWeight, "exponential")
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
