@@ -112,7 +112,7 @@ void Foam::rbfQuaternionMotionSolver::checkKeywords() const
         "movingPatches", "staticPatches", "method", "kernel",
         "shapeParameter", "supportRadius", "polynomial", "solver",
         "regularization", "maxConditionNumber", "weight",
-        "weightShapeParameter"
+        "weightShapeParameter", "checkMotion"
     };
     wordList valid;
     for (const char* k : known)
@@ -147,6 +147,21 @@ void Foam::rbfQuaternionMotionSolver::checkKeywords() const
         FatalIOErrorInFunction(d)
             << "rbfQuaternion: unknown keyword '" << key << "'" << nl
             << "Valid keywords: " << flatOutput(valid) << nl
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::rbfQuaternionMotionSolver::readCheckMotion()
+{
+    checkMotion_ = coeffDict().getOrDefault<word>("checkMotion", "warn");
+    const wordList valid({"warn", "stop", "none"});
+    if (!valid.found(checkMotion_))
+    {
+        FatalIOErrorInFunction(coeffDict())
+            << "rbfQuaternion: keyword 'checkMotion': unknown choice '"
+            << checkMotion_ << "'" << nl
+            << "Valid choices for checkMotion: " << flatOutput(valid) << nl
             << exit(FatalIOError);
     }
 }
@@ -691,9 +706,11 @@ Foam::rbfQuaternionMotionSolver::rbfQuaternionMotionSolver
     staticPatchIDs_(),
     emptyDir_(-1),
     planeNormal_(rbfq::Vec3::Zero()),
+    checkMotion_("warn"),
     nSteps_(0)
 {
     checkKeywords();
+    readCheckMotion();
     readPatches();
     setUp();
 }
@@ -713,9 +730,11 @@ Foam::rbfQuaternionMotionSolver::rbfQuaternionMotionSolver
     staticPatchIDs_(),
     emptyDir_(-1),
     planeNormal_(rbfq::Vec3::Zero()),
+    checkMotion_("warn"),
     nSteps_(0)
 {
     checkKeywords();
+    readCheckMotion();
     readPatches();
     setUp();
 }
@@ -917,6 +936,37 @@ void Foam::rbfQuaternionMotionSolver::solve()
         )
         {
             refCast<valuePointPatchVectorField>(bf[patchi]) == pd;
+        }
+    }
+
+    // The moved mesh must be valid: never move it silently into inverted
+    // cells
+    if (checkMotion_ != "none")
+    {
+        const tmp<pointField> tnewPoints(curPoints());
+        if (mesh().checkMeshMotion(tnewPoints(), false))
+        {
+            if (checkMotion_ == "stop")
+            {
+                FatalErrorInFunction
+                    << "rbfQuaternion: at time " << mesh().time().timeName()
+                    << " the motion gives an invalid mesh (inverted cells,"
+                    << " negative face areas or face pyramids, or faces more"
+                    << " than 90 degrees non-orthogonal)." << nl
+                    << "The mesh has not been moved.  This boundary motion is"
+                    << " beyond what these settings can follow: try a larger"
+                    << " supportRadius, a smoother kernel (e.g. WendlandC2),"
+                    << " or method hybrid." << nl
+                    << "(checkMotion stop; 'warn' reports and goes on.)" << nl
+                    << exit(FatalError);
+            }
+            WarningInFunction
+                << "rbfQuaternion: at time " << mesh().time().timeName()
+                << " the motion gives an invalid mesh (inverted cells,"
+                << " negative face areas or face pyramids, or faces more than"
+                << " 90 degrees non-orthogonal); run checkMesh on it."
+                << " (checkMotion stop ends the run before such a mesh is"
+                << " used.)" << endl;
         }
     }
 

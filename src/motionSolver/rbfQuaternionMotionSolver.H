@@ -93,6 +93,7 @@ Usage
         maxConditionNumber | largest accepted condition estimate | scalar | no | 1e12
         weight        | hybrid weighting function           | word   | hybrid | Gaussian
         weightShapeParameter | shape parameter of the weight | scalar | no | 1
+        checkMotion   | a step that gives an invalid mesh: warn, stop (FatalError, mesh not moved) or none | word | no | warn
     \endtable
 
     Kernels: global (shapeParameter): Gaussian, multiquadric,
@@ -188,6 +189,10 @@ class rbfQuaternionMotionSolver
         //- The core's computation
         std::unique_ptr<rbfq::MeshMotion> motion_;
 
+        //- What to do with a step that gives an invalid mesh: warn, stop
+        //  or none
+        word checkMotion_;
+
         //- Steps done
         label nSteps_;
 
@@ -196,6 +201,9 @@ class rbfQuaternionMotionSolver
 
         //- Reject keywords this solver does not know (misspellings)
         void checkKeywords() const;
+
+        //- Read checkMotion
+        void readCheckMotion();
 
         //- Read the patch selections and motions
         void readPatches();
