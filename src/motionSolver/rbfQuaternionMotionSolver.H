@@ -113,6 +113,8 @@ Usage
 
 SourceFiles
     rbfQuaternionMotionSolver.C
+    rbfQuaternionMotionSolverRead.C
+    rbfQuaternionMotionSolverSetUp.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -165,10 +167,10 @@ class rbfQuaternionMotionSolver
         labelList staticPatchIDs_;
 
         //- The empty direction of a 2D case, -1 in 3D
-        label emptyDir_;
+        label emptyDir_ = -1;
 
         //- Unit normal of the plane of a 2D case
-        rbfq::Vec3 planeNormal_;
+        rbfq::Vec3 planeNormal_ = rbfq::Vec3::Zero();
 
         //- Each moving patch gathered over all processors
         std::vector<rbfq::BoundarySurface> surfaces_;
@@ -191,10 +193,10 @@ class rbfQuaternionMotionSolver
 
         //- What to do with a step that gives an invalid mesh: warn, stop
         //  or none
-        word checkMotion_;
+        word checkMotion_ = "warn";
 
         //- Steps done
-        label nSteps_;
+        label nSteps_ = 0;
 
 
     // Private Member Functions

@@ -1,0 +1,289 @@
+/*---------------------------------------------------------------------------*\
+  rbfQuaternion: RBF/quaternion mesh motion for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License version 3 or later.
+
+Description
+    Set-up, once: the boundary gathered over all processors, the centres,
+    the points to move and the core's factorized system.
+
+\*---------------------------------------------------------------------------*/
+
+#include "rbfQuaternionMotionSolver.H"
+#include "rbfqFoamMessages.H"
+#include "rbfqFoamConvert.H"
+#include "transformField.H"
+#include "Pstream.H"
+#include "clockTime.H"
+
+#include <algorithm>
+#include <tuple>
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::point Foam::rbfQuaternionMotionSolver::project(const point& p) const
+{
+    point q(p);
+    if (emptyDir_ >= 0)
+    {
+        q[emptyDir_] = 0;
+    }
+    return q;
+}
+
+
+Foam::tmp<Foam::vectorField>
+Foam::rbfQuaternionMotionSolver::patchDisplacement(const label m) const
+{
+    const polyPatch& pp = mesh().boundaryMesh()[movingPatchIDs_[m]];
+    const labelList& meshPoints = pp.meshPoints();
+    const pointField localPoints0(points0(), meshPoints);
+
+    if (patchMotions_.set(m))
+    {
+        return
+            transformPoints(patchMotions_[m].transformation(), localPoints0)
+          - localPoints0;
+    }
+
+    // From the patch's condition in pointDisplacement (evaluated by solve)
+    return tmp<vectorField>
+    (
+        new vectorField(pointDisplacement_.primitiveField(), meshPoints)
+    );
+}
+
+
+void Foam::rbfQuaternionMotionSolver::setUp()
+{
+    clockTime timer;
+
+    const polyBoundaryMesh& pbm = mesh().boundaryMesh();
+    const label nProcs = Pstream::nProcs();
+    const label myProc = Pstream::myProcNo();
+
+    // 2D: the empty direction
+    emptyDir_ = -1;
+    planeNormal_ = rbfq::Vec3::Zero();
+    if (mesh().nSolutionD() == 2)
+    {
+        const Vector<label>& solD = mesh().solutionD();
+        for (direction d = 0; d < vector::nComponents; ++d)
+        {
+            if (solD[d] < 0)
+            {
+                emptyDir_ = d;
+            }
+        }
+        planeNormal_[emptyDir_] = 1;
+    }
+    else if (mesh().nSolutionD() != 3)
+    {
+        FatalErrorInFunction
+            << "rbfQuaternion: " << mesh().nSolutionD() << "D meshes are not"
+            << " supported (3D, or 2D one cell thick)." << nl
+            << exit(FatalError);
+    }
+
+    const rbfq::MeshMotion::Settings settings = readSettings();
+
+    // Scale for merging: the boundary's extent
+    boundBox bb(points0(), false);
+    bb.reduce();
+    const scalar mergeTol = 1e-9*max(bb.mag(), VSMALL);
+
+    // Moving patches gathered over all processors
+    surfaces_.clear();
+    pieceToMerged_.clear();
+    forAll(movingPatchIDs_, m)
+    {
+        const polyPatch& pp = pbm[movingPatchIDs_[m]];
+
+        List<pointField> procPoints(nProcs);
+        List<faceList> procFaces(nProcs);
+        procPoints[myProc] = pointField(points0(), pp.meshPoints());
+        procFaces[myProc] = pp.localFaces();
+        Pstream::gatherList(procPoints);
+        Pstream::scatterList(procPoints);
+        Pstream::gatherList(procFaces);
+        Pstream::scatterList(procFaces);
+
+        std::vector<rbfq::PointArray> pieces;
+        std::vector<rbfq::BoundarySurface::FaceList> pieceFaces;
+        forAll(procPoints, proci)
+        {
+            pieces.push_back(rbfqConvert::toArray(procPoints[proci]));
+            pieceFaces.push_back(rbfqConvert::toFaces(procFaces[proci]));
+        }
+
+        std::vector<std::vector<int>> map;
+        surfaces_.push_back
+        (
+            rbfq::BoundarySurface::merged(pieces, pieceFaces, mergeTol, map)
+        );
+        pieceToMerged_.push_back(map);
+
+        if (surfaces_.back().size() == 0)
+        {
+            FatalIOErrorInFunction(coeffDict())
+                << "rbfQuaternion: moving patch '" << pp.name()
+                << "' has no faces." << nl << exit(FatalIOError);
+        }
+    }
+
+    // Candidate centres: (projected position, rank, source); moving patches
+    // rank before static ones where a point is on both
+    typedef std::tuple<scalar, scalar, scalar, int, int, int> Candidate;
+    std::vector<Candidate> candidates;
+
+    for (int m = 0; m < int(surfaces_.size()); ++m)
+    {
+        const rbfq::PointArray& sp = surfaces_[m].points();
+        for (int i = 0; i < sp.rows(); ++i)
+        {
+            const point p(project(point(sp(i, 0), sp(i, 1), sp(i, 2))));
+            candidates.push_back(Candidate(p.x(), p.y(), p.z(), 0, m, i));
+        }
+    }
+
+    List<pointField> procStatic(nProcs);
+    {
+        DynamicList<point> pts;
+        forAll(staticPatchIDs_, s)
+        {
+            const labelList& mp = pbm[staticPatchIDs_[s]].meshPoints();
+            forAll(mp, i)
+            {
+                pts.append(project(points0()[mp[i]]));
+            }
+        }
+        procStatic[myProc] = pts;
+    }
+    Pstream::gatherList(procStatic);
+    Pstream::scatterList(procStatic);
+    forAll(procStatic, proci)
+    {
+        for (const point& p : procStatic[proci])
+        {
+            candidates.push_back(Candidate(p.x(), p.y(), p.z(), 1, -1, -1));
+        }
+    }
+
+    // Sorted, duplicates (same point on several processors, front and back
+    // of a 2D column, a point shared by two patches) removed: every
+    // processor gets the same centres in the same order
+    std::sort(candidates.begin(), candidates.end());
+    centreSources_.clear();
+    std::vector<rbfq::Vec3> centres;
+    for (std::size_t k = 0; k < candidates.size(); ++k)
+    {
+        const Candidate& c = candidates[k];
+        const rbfq::Vec3 x(std::get<0>(c), std::get<1>(c), std::get<2>(c));
+        if (!centres.empty() && (centres.back() - x).norm() <= mergeTol)
+        {
+            continue;
+        }
+        centres.push_back(x);
+        CentreSource src;
+        src.moving = std::get<4>(c);
+        src.point = std::get<5>(c);
+        centreSources_.push_back(src);
+    }
+
+    rbfq::PointArray centreArray(label(centres.size()), 3);
+    for (std::size_t k = 0; k < centres.size(); ++k)
+    {
+        centreArray.row(k) = centres[k].transpose();
+    }
+
+    // The points this processor moves
+    boolList onBoundary(mesh().nPoints(), false);
+    for (const label patchi : movingPatchIDs_)
+    {
+        UIndirectList<bool>(onBoundary, pbm[patchi].meshPoints()) = true;
+    }
+    for (const label patchi : staticPatchIDs_)
+    {
+        UIndirectList<bool>(onBoundary, pbm[patchi].meshPoints()) = true;
+    }
+    DynamicList<label> free;
+    forAll(onBoundary, pointi)
+    {
+        if (!onBoundary[pointi])
+        {
+            free.append(pointi);
+        }
+    }
+    freePoints_.transfer(free);
+
+    // The positions to evaluate: in 2D the front and back points of a
+    // column project onto one position, evaluated once
+    std::vector<std::tuple<scalar, scalar, scalar, label>> keyed;
+    keyed.reserve(freePoints_.size());
+    forAll(freePoints_, i)
+    {
+        const point p(project(points0()[freePoints_[i]]));
+        keyed.push_back(std::make_tuple(p.x(), p.y(), p.z(), label(i)));
+    }
+    std::sort(keyed.begin(), keyed.end());
+    freeToUnique_.setSize(freePoints_.size());
+    DynamicList<point> unique(freePoints_.size());
+    for (std::size_t k = 0; k < keyed.size(); ++k)
+    {
+        const point p
+        (
+            std::get<0>(keyed[k]), std::get<1>(keyed[k]), std::get<2>(keyed[k])
+        );
+        if (unique.empty() || unique.last() != p)
+        {
+            unique.append(p);
+        }
+        freeToUnique_[std::get<3>(keyed[k])] = unique.size() - 1;
+    }
+    const rbfq::PointArray freeArray(rbfqConvert::toArray(unique));
+
+    try
+    {
+        motion_.reset(new rbfq::MeshMotion(centreArray, freeArray, settings));
+    }
+    catch (const rbfq::InputError& err)
+    {
+        fatalInput(coeffDict(), err);
+    }
+    catch (const rbfq::NumericalError& err)
+    {
+        FatalErrorInFunction
+            << "rbfQuaternion: the RBF system cannot be trusted:" << nl
+            << err.what() << nl
+            << "(settings from " << coeffDict().name() << ")" << nl
+            << "The mesh has not been moved." << nl
+            << exit(FatalError);
+    }
+
+    motion_->setMaxDistance
+    (
+        returnReduce(motion_->localMaxDistance(), maxOp<scalar>())
+    );
+
+    Info<< "rbfQuaternion: set-up: " << centres.size() << " centres ("
+        << movingPatchIDs_.size() << " moving, " << staticPatchIDs_.size()
+        << " static patches), method "
+        << rbfq::MeshMotion::methodName(settings.method).c_str()
+        << ", kernel " << settings.kernel.c_str() << " "
+        << motion_->interpolator().kernel().parameterDescription().c_str();
+    if (settings.method == rbfq::MeshMotion::hybrid)
+    {
+        Info<< ", weight " << settings.weight.c_str();
+    }
+    Info<< ", solver " << motion_->interpolator().solverName().c_str()
+        << ", condition estimate "
+        << sig(motion_->interpolator().conditionEstimate(), 2).c_str()
+        << ", " << returnReduce(motion_->nPoints(), sumOp<label>())
+        << " positions evaluated"
+        << (emptyDir_ >= 0 ? " (2D)" : " (3D)")
+        << ", set-up time " << sig(timer.elapsedTime()).c_str() << " s"
+        << endl;
+}
+
+// ************************************************************************* //
