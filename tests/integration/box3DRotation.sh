@@ -1,0 +1,84 @@
+#!/bin/bash
+#------------------------------------------------------------------------------
+# 3D: a box-shaped body (tetrahedral gmsh mesh, tests/integration/cases/box3D)
+# turned 20 degrees about an oblique axis through an off-centre point, with
+# the hybrid (Wendland C2, Gaussian weight), checkMotion stop:
+#   - the run completes and checkMesh on the last time is clean;
+#   - every body point is exactly where the rigid rotation puts it;
+#   - 2 processors give the serial points (relative 1e-9).
+#------------------------------------------------------------------------------
+# shellcheck disable=SC1091
+. "$(dirname "$0")/testFunctions"
+
+makeCase()
+{
+    local dir="$RBFQ_TEST_DIR/$1"
+    rm -rf "$dir"
+    cp -r "$RBFQ_TOP/tests/integration/cases/box3D" "$dir"
+    (
+        cd "$dir" || exit 1
+        gmsh -3 -format msh22 box.geo -o box.msh > log.gmsh 2>&1 &&
+        gmshToFoam box.msh > log.gmshToFoam 2>&1 &&
+        cp -r 0.orig 0
+    ) || { fail "mesh generation in $dir"; return 1; }
+    echo "$dir"
+}
+
+serial="$(makeCase box3DSerial)" || finish
+parallel="$(makeCase box3DParallel)" || finish
+
+if (cd "$serial" && moveDynamicMesh > log.moveDynamicMesh 2>&1)
+then
+    pass "serial run to 20 degrees"
+else
+    fail "serial run"; grep -A8 "FATAL" "$serial/log.moveDynamicMesh" | head -10
+fi
+(cd "$serial" && checkMesh -latestTime > log.checkMesh 2>&1)
+grep -q "Mesh OK." "$serial/log.checkMesh" && [ -d "$serial/10" ] \
+    && pass "checkMesh clean at 20 degrees" || fail "checkMesh at 20 degrees"
+
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+if (
+    cd "$parallel" &&
+    decomposePar > log.decomposePar 2>&1 &&
+    mpirun -np 2 --oversubscribe moveDynamicMesh -parallel > log.moveDynamicMesh 2>&1 &&
+    reconstructPar -latestTime > log.reconstructPar 2>&1
+)
+then
+    pass "parallel run (2 processors)"
+else
+    fail "parallel run (see $parallel)"
+fi
+
+/usr/bin/python3 - "$serial" "$parallel" <<'PYEOF' && pass "body rigidly rotated; parallel equals serial" || fail "point checks"
+import math, re, sys
+def read_points(path):
+    txt = open(path).read()
+    m = re.search(r'\n(\d+)\s*\n\(', txt)
+    vals = re.findall(r'\(([-+0-9.eE]+) ([-+0-9.eE]+) ([-+0-9.eE]+)\)', txt[m.end()-1:])
+    assert len(vals) == int(m.group(1))
+    return [tuple(map(float, v)) for v in vals]
+s0 = read_points(sys.argv[1] + '/constant/polyMesh/points')
+s = read_points(sys.argv[1] + '/10/polyMesh/points')
+p = read_points(sys.argv[2] + '/10/polyMesh/points')
+# Rotation about axis (1 2 3) by 20 degrees through (0.2 0.1 0)
+n = [c/math.sqrt(14) for c in (1, 2, 3)]
+a = math.radians(20); c, si = math.cos(a), math.sin(a)
+o = (0.2, 0.1, 0)
+def rot(x):
+    v = [x[i] - o[i] for i in range(3)]
+    d = sum(n[i]*v[i] for i in range(3))
+    cr = (n[1]*v[2] - n[2]*v[1], n[2]*v[0] - n[0]*v[2], n[0]*v[1] - n[1]*v[0])
+    return tuple(o[i] + v[i]*c + cr[i]*si + n[i]*d*(1 - c) for i in range(3))
+onBody = [i for i, x in enumerate(s0)
+          if abs(x[0]) <= 1 + 1e-9 and abs(x[1]) <= 0.5 + 1e-9 and abs(x[2]) <= 0.3 + 1e-9]
+err = max(max(abs(u - v) for u, v in zip(rot(s0[i]), s[i])) for i in onBody)
+print('  body points: %d, max error against the rigid rotation %.2e' % (len(onBody), err))
+assert len(onBody) > 50 and err < 1e-12
+scale = max(math.sqrt(sum(v*v for v in x)) for x in s)
+dif = max(max(abs(u - v) for u, v in zip(x, y)) for x, y in zip(s, p))
+print('  max |serial - parallel| / scale = %.2e' % (dif/scale))
+assert dif/scale < 1e-9
+PYEOF
+
+finish
