@@ -50,14 +50,9 @@ else
     fail "parallel run (see $parallel)"
 fi
 
-/usr/bin/python3 - "$serial" "$parallel" <<'PYEOF' && pass "body rigidly rotated; parallel equals serial" || fail "point checks"
+PYTHONPATH="$RBFQ_TOP/tests/integration" /usr/bin/python3 - "$serial" "$parallel" <<'PYEOF' && pass "body rigidly rotated; parallel equals serial" || fail "point checks"
 import math, re, sys
-def read_points(path):
-    txt = open(path).read()
-    m = re.search(r'\n(\d+)\s*\n\(', txt)
-    vals = re.findall(r'\(([-+0-9.eE]+) ([-+0-9.eE]+) ([-+0-9.eE]+)\)', txt[m.end()-1:])
-    assert len(vals) == int(m.group(1))
-    return [tuple(map(float, v)) for v in vals]
+from foamPoints import read_points, max_difference, max_norm
 s0 = read_points(sys.argv[1] + '/constant/polyMesh/points')
 s = read_points(sys.argv[1] + '/10/polyMesh/points')
 p = read_points(sys.argv[2] + '/10/polyMesh/points')
@@ -75,8 +70,8 @@ onBody = [i for i, x in enumerate(s0)
 err = max(max(abs(u - v) for u, v in zip(rot(s0[i]), s[i])) for i in onBody)
 print('  body points: %d, max error against the rigid rotation %.2e' % (len(onBody), err))
 assert len(onBody) > 50 and err < 1e-12
-scale = max(math.sqrt(sum(v*v for v in x)) for x in s)
-dif = max(max(abs(u - v) for u, v in zip(x, y)) for x, y in zip(s, p))
+scale = max_norm(s)
+dif = max_difference(s, p)
 print('  max |serial - parallel| / scale = %.2e' % (dif/scale))
 assert dif/scale < 1e-9
 PYEOF

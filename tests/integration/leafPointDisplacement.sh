@@ -30,19 +30,14 @@ do
     fi
 done
 
-python3 - "$dict" "$bc" <<'PYEOF' && pass "same mesh from either source of motion" || fail "meshes differ"
+PYTHONPATH="$RBFQ_TOP/tests/integration" /usr/bin/python3 - "$dict" "$bc" <<'PYEOF' && pass "same mesh from either source of motion" || fail "meshes differ"
 import re, sys
-def read_points(path):
-    txt = open(path).read()
-    m = re.search(r'\n(\d+)\s*\n\(', txt)
-    vals = re.findall(r'\(([-+0-9.eE]+) ([-+0-9.eE]+) ([-+0-9.eE]+)\)', txt[m.end()-1:])
-    assert len(vals) == int(m.group(1))
-    return [tuple(map(float, v)) for v in vals]
+from foamPoints import read_points, max_difference, max_norm
 a = read_points(sys.argv[1] + '/8/polyMesh/points')
 b = read_points(sys.argv[2] + '/8/polyMesh/points')
 a0 = read_points(sys.argv[1] + '/constant/polyMesh/points')
-err = max(max(abs(x - y) for x, y in zip(u, v)) for u, v in zip(a, b))
-moved = max(max(abs(x - y) for x, y in zip(u, v)) for u, v in zip(a0, a))
+err = max_difference(a, b)
+moved = max_difference(a0, a)
 print('  max difference %.3e, max displacement %.3f' % (err, moved))
 # OpenFOAM's solidBodyMotionDisplacement places the leaf points within ~1e-8
 # of the exact rotation (the dictionary path: ~1e-16), so the two agree to

@@ -38,25 +38,18 @@ else
     fail "parallel run (see $parallel/log.Allrun)"; tail -20 "$parallel/log.Allrun"
 fi
 
-python3 - "$serial" "$parallel" <<'PYEOF' && pass "parallel points equal serial (rel 1e-9); 2D columns move identically, in plane" || fail "serial/parallel comparison"
+PYTHONPATH="$RBFQ_TOP/tests/integration" /usr/bin/python3 - "$serial" "$parallel" <<'PYEOF' && pass "parallel points equal serial (rel 1e-9); 2D columns move identically, in plane" || fail "serial/parallel comparison"
 import math, re, sys
-def read_points(path):
-    txt = open(path).read()
-    body = txt[txt.index('(', txt.index('FoamFile') + 10):]
-    m = re.search(r'\n(\d+)\s*\n\(', txt)
-    n = int(m.group(1))
-    vals = re.findall(r'\(([-+0-9.eE]+) ([-+0-9.eE]+) ([-+0-9.eE]+)\)', txt[m.end()-1:])
-    assert len(vals) == n, (len(vals), n)
-    return [tuple(map(float, v)) for v in vals]
+from foamPoints import read_points, max_difference, max_norm
 s0 = read_points(sys.argv[1] + '/constant/polyMesh/points')
 s = read_points(sys.argv[1] + '/15/polyMesh/points')
 p = read_points(sys.argv[2] + '/15/polyMesh/points')
 assert len(s) == len(p), 'point counts differ'
-scale = max(math.sqrt(x*x + y*y + z*z) for x, y, z in s)
-err = max(max(abs(a - b) for a, b in zip(u, v)) for u, v in zip(s, p))
+scale = max_norm(s)
+err = max_difference(s, p)
 print('  max |serial - parallel| / scale = %.3e' % (err/scale))
 assert err/scale < 1e-9
-moved = max(max(abs(a - b) for a, b in zip(u, v)) for u, v in zip(s0, s))
+moved = max_difference(s0, s)
 print('  max displacement = %.4f' % moved)
 assert moved > 0.1, 'mesh did not move'
 # 2D: the front and back points of a column move identically, in the plane

@@ -1,0 +1,25 @@
+"""Reading OpenFOAM ascii point files for the integration tests."""
+
+import math
+import re
+
+
+def read_points(path):
+    """The points of an ascii pointField file (e.g. polyMesh/points)."""
+    txt = open(path).read()
+    m = re.search(r'\n(\d+)\s*\n\(', txt)
+    vals = re.findall(r'\(([-+0-9.eE]+) ([-+0-9.eE]+) ([-+0-9.eE]+)\)',
+                      txt[m.end() - 1:])
+    assert len(vals) == int(m.group(1)), (len(vals), m.group(1))
+    return [tuple(map(float, v)) for v in vals]
+
+
+def max_difference(a, b):
+    """Largest componentwise difference between two point lists."""
+    assert len(a) == len(b), 'point counts differ'
+    return max(max(abs(x - y) for x, y in zip(u, v)) for u, v in zip(a, b))
+
+
+def max_norm(a):
+    """Largest distance of a point from the origin."""
+    return max(math.sqrt(sum(c*c for c in x)) for x in a)
