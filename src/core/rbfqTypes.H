@@ -51,6 +51,10 @@ typedef Eigen::Map<const PointArray> ConstPointMap;
 //- Writable view of contiguous x y z triples
 typedef Eigen::Map<PointArray> PointMap;
 
+//- N rows of any number of values, row-major (several fields at once)
+typedef Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>
+    RowMatrix;
+
 
 //- Base of the core's exceptions
 class Error

@@ -55,6 +55,7 @@ Foam::rbfQuaternionMotionSolver::rbfQuaternionMotionSolver
     readCheckMotion();
     readPatches();
     setUp();
+    readState();
 }
 
 
@@ -72,6 +73,7 @@ Foam::rbfQuaternionMotionSolver::rbfQuaternionMotionSolver
     readCheckMotion();
     readPatches();
     setUp();
+    readState();
 }
 
 
@@ -222,6 +224,7 @@ void Foam::rbfQuaternionMotionSolver::solve()
     try
     {
         motion_->solve(centreDisp, centreMotions, freeDisp, timings);
+        storeState();
     }
     catch (const rbfq::Error& err)
     {

@@ -198,6 +198,12 @@ class rbfQuaternionMotionSolver
         //- Steps done
         label nSteps_ = 0;
 
+        //- The method's state (rigidMotionRbf: the branch of every
+        //  centre's rotation), written with every time to
+        //  <time>/uniform/rbfQuaternionState and read back on a restart;
+        //  unset for methods without a state
+        autoPtr<IOdictionary> state_;
+
 
     // Private Member Functions
 
@@ -215,6 +221,12 @@ class rbfQuaternionMotionSolver
 
         //- Gather the patches, build centres and the core's set-up
         void setUp();
+
+        //- Read the method's state of the start time, if there is one
+        void readState();
+
+        //- Copy the method's state into state_ (written with the time)
+        void storeState();
 
         //- A point in the plane of a 2D case (the position itself in 3D)
         point project(const point& p) const;

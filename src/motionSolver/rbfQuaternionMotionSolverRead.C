@@ -14,6 +14,8 @@ Description
 #include "processorPolyPatch.H"
 #include "valuePointPatchFields.H"
 
+#include <algorithm>
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 void Foam::rbfQuaternionMotionSolver::checkKeywords() const
@@ -23,7 +25,7 @@ void Foam::rbfQuaternionMotionSolver::checkKeywords() const
         "movingPatches", "staticPatches", "method", "kernel",
         "shapeParameter", "supportRadius", "polynomial", "solver",
         "regularization", "maxConditionNumber", "weight",
-        "weightShapeParameter", "checkMotion"
+        "weightShapeParameter", "hybridBlend", "checkMotion"
     };
     wordList valid;
     for (const char* k : known)
@@ -234,10 +236,17 @@ Foam::rbfQuaternionMotionSolver::readSettings() const
 
     try
     {
-        s.method = rbfq::MeshMotion::methodFromName
-        (
-            d.getOrDefault<word>("method", "hybrid")
-        );
+        s.method = d.getOrDefault<word>("method", "hybrid");
+        if (!rbfq::MotionMethod::MethodRegistry::found(s.method))
+        {
+            throw rbfq::InputError
+            (
+                "method",
+                "Unknown method '" + s.method + "'",
+                rbfq::MeshMotion::methodNames()
+            );
+        }
+        const bool rigid = (s.method == "rigidMotionRbf");
 
         // Kernel and the parameter it takes
         s.kernel = d.get<word>("kernel");
@@ -286,10 +295,12 @@ Foam::rbfQuaternionMotionSolver::readSettings() const
         (
             rbfq::Kernel::New(s.kernel, s.kernelParameters)
         );
+        // rigidMotionRbf: with the polynomial a motion common to every
+        // centre is reproduced exactly (a rigid whole-domain motion)
         s.rbf.polynomial = d.getOrDefault<bool>
         (
             "polynomial",
-            probe->conditionallyPositiveDefinite()
+            probe->conditionallyPositiveDefinite() || rigid
         );
         if (emptyDir_ >= 0)
         {
@@ -323,10 +334,26 @@ Foam::rbfQuaternionMotionSolver::readSettings() const
         s.weight = d.getOrDefault<word>("weight", "Gaussian");
         s.weightParameters.shapeParameter =
             d.getOrDefault<scalar>("weightShapeParameter", 1);
-        if (s.method == rbfq::MeshMotion::hybrid)
+        s.hybridBlend = d.getOrDefault<word>("hybridBlend", "gapAware");
+        if (s.method == "hybrid")
         {
             // Validates the name and the shape parameter
             rbfq::Weight::New(s.weight, s.weightParameters);
+
+            const std::vector<std::string> blends({"gapAware", "thesis"});
+            if
+            (
+                std::find(blends.begin(), blends.end(), s.hybridBlend)
+             == blends.end()
+            )
+            {
+                throw rbfq::InputError
+                (
+                    "hybridBlend",
+                    "Unknown hybridBlend '" + s.hybridBlend + "'",
+                    blends
+                );
+            }
         }
     }
     catch (const rbfq::InputError& err)

@@ -243,9 +243,21 @@ void Foam::rbfQuaternionMotionSolver::setUp()
     }
     const rbfq::PointArray freeArray(rbfqConvert::toArray(unique));
 
+    // The body of every centre, for the hybrid's gap-aware blend: each
+    // moving patch is one body, the static patches together another
+    std::vector<int> bodies(centreSources_.size());
+    for (std::size_t k = 0; k < centreSources_.size(); ++k)
+    {
+        const int m = centreSources_[k].moving;
+        bodies[k] = m >= 0 ? m : int(movingPatchIDs_.size());
+    }
+
     try
     {
-        motion_.reset(new rbfq::MeshMotion(centreArray, freeArray, settings));
+        motion_.reset
+        (
+            new rbfq::MeshMotion(centreArray, freeArray, settings, bodies)
+        );
     }
     catch (const rbfq::InputError& err)
     {
@@ -269,14 +281,12 @@ void Foam::rbfQuaternionMotionSolver::setUp()
     Info<< "rbfQuaternion: set-up: " << centres.size() << " centres ("
         << movingPatchIDs_.size() << " moving, " << staticPatchIDs_.size()
         << " static patches), method "
-        << rbfq::MeshMotion::methodName(settings.method).c_str()
+        << settings.method.c_str()
         << ", kernel " << settings.kernel.c_str() << " "
-        << motion_->interpolator().kernel().parameterDescription().c_str();
-    if (settings.method == rbfq::MeshMotion::hybrid)
-    {
-        Info<< ", weight " << settings.weight.c_str();
-    }
-    Info<< ", solver " << motion_->interpolator().solverName().c_str()
+        << motion_->interpolator().kernel().parameterDescription().c_str()
+        << motion_->method().description().c_str()
+        << (motion_->settings().rbf.polynomial ? ", polynomial" : "")
+        << ", solver " << motion_->interpolator().solverName().c_str()
         << ", condition estimate "
         << sig(motion_->interpolator().conditionEstimate(), 2).c_str()
         << ", " << returnReduce(motion_->nPoints(), sumOp<label>())
@@ -287,3 +297,93 @@ void Foam::rbfQuaternionMotionSolver::setUp()
 }
 
 // ************************************************************************* //
+
+
+void Foam::rbfQuaternionMotionSolver::readState()
+{
+    const std::vector<double> s0(motion_->state());
+    if (s0.empty())
+    {
+        state_.clear();
+        return;
+    }
+
+    const Time& runTime = mesh().time();
+    IOobject io
+    (
+        "rbfQuaternionState",
+        runTime.timeName(),
+        "uniform",
+        mesh(),
+        IOobject::NO_READ,
+        IOobject::AUTO_WRITE,
+        true
+    );
+    const bool found = io.typeHeaderOk<IOdictionary>(true);
+    if (found)
+    {
+        io.readOpt() = IOobject::MUST_READ;
+    }
+    state_.reset(new IOdictionary(io));
+
+    if (found)
+    {
+        const word method(state_->getOrDefault<word>("method", word::null));
+        const scalarList values(state_->get<scalarList>("state"));
+        std::vector<double> s(values.begin(), values.end());
+        if (method != motion_->settings().method)
+        {
+            WarningInFunction
+                << "rbfQuaternion: " << state_->objectPath() << " was written"
+                << " by method '" << method << "', not '"
+                << motion_->settings().method.c_str() << "': not used;"
+                << " rotations start on their principal branch"
+                << " (|angle| <= 180 degrees)." << endl;
+        }
+        else
+        {
+            try
+            {
+                motion_->setState(s);
+                Info<< "rbfQuaternion: state read from "
+                    << runTime.timeName()/"uniform"/io.name() << endl;
+            }
+            catch (const rbfq::InputError& err)
+            {
+                WarningInFunction
+                    << "rbfQuaternion: " << state_->objectPath()
+                    << " not used: " << err.what() << nl
+                    << "    Rotations start on their principal branch"
+                    << " (|angle| <= 180 degrees)." << endl;
+            }
+        }
+    }
+    else if (runTime.value() > 0)
+    {
+        WarningInFunction
+            << "rbfQuaternion: no " << runTime.timeName()/"uniform"/io.name()
+            << " at the start time " << runTime.timeName() << ": the"
+            << " rotations of the boundary start on their principal branch"
+            << " (|angle| <= 180 degrees).  A restart from a time this"
+            << " solver wrote finds it there." << endl;
+    }
+    storeState();
+}
+
+
+void Foam::rbfQuaternionMotionSolver::storeState()
+{
+    if (!state_.valid())
+    {
+        return;
+    }
+    const std::vector<double> s(motion_->state());
+    scalarList values(label(s.size()));
+    forAll(values, i)
+    {
+        values[i] = s[i];
+    }
+    state_->set("method", word(motion_->settings().method));
+    state_->set("nCentres", label(motion_->nCentres()));
+    state_->set("state", values);
+}

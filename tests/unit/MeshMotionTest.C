@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -38,7 +39,7 @@ void ringCase(rbfq::PointArray& centres, rbfq::PointArray& points)
     }
 }
 
-rbfq::MeshMotion::Settings settings2D(rbfq::MeshMotion::Method method)
+rbfq::MeshMotion::Settings settings2D(const std::string& method)
 {
     rbfq::MeshMotion::Settings s;
     s.method = method;
@@ -55,21 +56,26 @@ rbfq::MeshMotion::Settings settings2D(rbfq::MeshMotion::Method method)
 
 TEST(MeshMotion, MethodNames)
 {
-    EXPECT_EQ(rbfq::MeshMotion::methodFromName("rbf"), rbfq::MeshMotion::rbf);
-    EXPECT_EQ
-    (
-        rbfq::MeshMotion::methodFromName("hybrid"),
-        rbfq::MeshMotion::hybrid
-    );
+    const std::vector<std::string> names(rbfq::MeshMotion::methodNames());
+    for (const char* m : {"rbf", "hybrid", "rigidMotionRbf"})
+    {
+        EXPECT_NE(std::find(names.begin(), names.end(), m), names.end()) << m;
+    }
+    rbfq::PointArray centres, points;
+    ringCase(centres, points);
     try
     {
-        rbfq::MeshMotion::methodFromName("quaternion");
+        rbfq::MeshMotion bad(centres, points, settings2D("quaternion"));
         FAIL() << "unknown method accepted";
     }
     catch (const rbfq::InputError& e)
     {
         EXPECT_EQ(e.keyword(), "method");
         EXPECT_NE(std::string(e.what()).find("hybrid"), std::string::npos);
+        EXPECT_NE
+        (
+            std::string(e.what()).find("rigidMotionRbf"), std::string::npos
+        );
     }
 }
 
@@ -78,7 +84,7 @@ TEST(MeshMotion, RbfWithPolynomialTranslatesRigidly)
 {
     rbfq::PointArray centres, points;
     ringCase(centres, points);
-    rbfq::MeshMotion::Settings s = settings2D(rbfq::MeshMotion::rbf);
+    rbfq::MeshMotion::Settings s = settings2D("rbf");
     s.rbf.polynomial = true;
     rbfq::MeshMotion motion(centres, points, s);
     motion.setMaxDistance(motion.localMaxDistance());
@@ -115,7 +121,7 @@ TEST(MeshMotion, HybridIsRigidWhereAllCentresMoveRigidly)
     {
         near.row(i) = centres.row(i)*(1 + 1e-9);
     }
-    rbfq::MeshMotion::Settings s = settings2D(rbfq::MeshMotion::hybrid);
+    rbfq::MeshMotion::Settings s = settings2D("hybrid");
     rbfq::MeshMotion motion(centres, near, s);
     motion.setMaxDistance(motion.localMaxDistance());
 
@@ -171,19 +177,19 @@ TEST(MeshMotion, HybridBlendsTowardsRbfFarFromWalls)
         }
     }
 
-    rbfq::MeshMotion plain(centres, points, settings2D(rbfq::MeshMotion::rbf));
+    rbfq::MeshMotion plain(centres, points, settings2D("rbf"));
     rbfq::PointArray rbfOut;
     rbfq::MeshMotion::Timings timings;
     plain.solve(d, rm, rbfOut, timings);
 
-    rbfq::MeshMotion::Settings sharp = settings2D(rbfq::MeshMotion::hybrid);
+    rbfq::MeshMotion::Settings sharp = settings2D("hybrid");
     sharp.weightParameters.shapeParameter = 1e3;
     rbfq::MeshMotion hs(centres, points, sharp);
     hs.setMaxDistance(hs.localMaxDistance());
     rbfq::PointArray sharpOut;
     hs.solve(d, rm, sharpOut, timings);
 
-    rbfq::MeshMotion::Settings flat = settings2D(rbfq::MeshMotion::hybrid);
+    rbfq::MeshMotion::Settings flat = settings2D("hybrid");
     flat.weightParameters.shapeParameter = 1e-9;
     rbfq::MeshMotion hf(centres, points, flat);
     hf.setMaxDistance(hf.localMaxDistance());

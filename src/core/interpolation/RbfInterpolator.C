@@ -563,15 +563,17 @@ void rbfq::RbfInterpolator::applySystem
 }
 
 
-rbfq::Vec3 rbfq::RbfInterpolator::evaluate
+void rbfq::RbfInterpolator::evaluate
 (
     const Vec3& x,
+    double* out,
     Eigen::ArrayXd& r,
     Eigen::ArrayXd& phi,
     std::vector<PointSearch::Hit>& hits
 ) const
 {
-    Vec3 out;
+    const int nc = static_cast<int>(weights_.cols());
+    Eigen::Map<Eigen::VectorXd> o(out, nc);
     if (useTree_)
     {
         search_->withinRadius(x, kernel_->supportRadius(), hits);
@@ -581,15 +583,11 @@ rbfq::Vec3 rbfq::RbfInterpolator::evaluate
             r[i] = hits[i].second;
         }
         kernel_->values(r.data(), phi.data(), k);
-        double s0 = 0, s1 = 0, s2 = 0;
+        o.setZero();
         for (int i = 0; i < k; ++i)
         {
-            const int j = hits[i].first;
-            s0 += phi[i]*weights_(j, 0);
-            s1 += phi[i]*weights_(j, 1);
-            s2 += phi[i]*weights_(j, 2);
+            o += phi[i]*weights_.row(hits[i].first).transpose();
         }
-        out << s0, s1, s2;
     }
     else
     {
@@ -600,7 +598,7 @@ rbfq::Vec3 rbfq::RbfInterpolator::evaluate
           + (cz_ - x[2]).square()
         ).sqrt();
         kernel_->values(r.data(), phi.data(), nCentres());
-        out.noalias() = weights_.transpose()*phi.matrix();
+        o.noalias() = weights_.transpose()*phi.matrix();
     }
 
     if (nPoly_ > 0)
@@ -609,10 +607,9 @@ rbfq::Vec3 rbfq::RbfInterpolator::evaluate
         polynomialBasis(x, b);
         for (int k = 0; k < nPoly_; ++k)
         {
-            out += b[k]*polyCoeffs_.row(k).transpose();
+            o += b[k]*polyCoeffs_.row(k).transpose();
         }
     }
-    return out;
 }
 
 
@@ -688,6 +685,12 @@ rbfq::RbfInterpolator::~RbfInterpolator()
 
 void rbfq::RbfInterpolator::fit(const PointArray& values)
 {
+    fitColumns(Eigen::MatrixXd(values));
+}
+
+
+void rbfq::RbfInterpolator::fitColumns(const Eigen::MatrixXd& values)
+{
     const int n = nCentres();
     if (values.rows() != n)
     {
@@ -703,8 +706,12 @@ void rbfq::RbfInterpolator::fit(const PointArray& values)
         throw NumericalError("RbfInterpolator::fit: non-finite values");
     }
 
-    const Eigen::MatrixXd d = values;
-    const Eigen::MatrixXd g = Eigen::MatrixXd::Zero(nPoly_, 3);
+    if (values.cols() < 1)
+    {
+        throw InputError("values", "RbfInterpolator::fit: no values");
+    }
+    const Eigen::MatrixXd& d = values;
+    const Eigen::MatrixXd g = Eigen::MatrixXd::Zero(nPoly_, values.cols());
     const double dNorm =
         std::max(d.norm(), std::numeric_limits<double>::min());
 
@@ -758,9 +765,20 @@ void rbfq::RbfInterpolator::fit(const PointArray& values)
 
 rbfq::Vec3 rbfq::RbfInterpolator::evaluate(const Vec3& x) const
 {
+    if (weights_.cols() != 3)
+    {
+        throw InputError
+        (
+            "values",
+            "RbfInterpolator::evaluate: the fit has "
+          + std::to_string(weights_.cols()) + " columns, not 3"
+        );
+    }
     Eigen::ArrayXd r(nCentres()), phi(nCentres());
     std::vector<PointSearch::Hit> hits;
-    return evaluate(x, r, phi, hits);
+    Vec3 out;
+    evaluate(x, out.data(), r, phi, hits);
+    return out;
 }
 
 
@@ -770,12 +788,38 @@ void rbfq::RbfInterpolator::evaluate
     PointArray& out
 ) const
 {
+    if (weights_.cols() != 3)
+    {
+        throw InputError
+        (
+            "values",
+            "RbfInterpolator::evaluate: the fit has "
+          + std::to_string(weights_.cols()) + " columns, not 3"
+        );
+    }
     out.resize(x.rows(), 3);
     Eigen::ArrayXd r(nCentres()), phi(nCentres());
     std::vector<PointSearch::Hit> hits;
     for (Eigen::Index i = 0; i < x.rows(); ++i)
     {
-        out.row(i) = evaluate(x.row(i).transpose(), r, phi, hits).transpose();
+        // PointArray is row-major: a row is three contiguous values
+        evaluate(x.row(i).transpose(), out.row(i).data(), r, phi, hits);
+    }
+}
+
+
+void rbfq::RbfInterpolator::evaluate
+(
+    const PointArray& x,
+    RowMatrix& out
+) const
+{
+    out.resize(x.rows(), weights_.cols());
+    Eigen::ArrayXd r(nCentres()), phi(nCentres());
+    std::vector<PointSearch::Hit> hits;
+    for (Eigen::Index i = 0; i < x.rows(); ++i)
+    {
+        evaluate(x.row(i).transpose(), out.row(i).data(), r, phi, hits);
     }
 }
 

@@ -225,10 +225,10 @@ class RbfInterpolator
         //- Evaluate with the tree?
         bool useTree_;
 
-        //- Weights w_j (N x 3); zero until fit()
+        //- Weights w_j (N x m, m the columns fitted); zero until fit()
         Eigen::MatrixXd weights_;
 
-        //- Polynomial coefficients (nPoly x 3), in the internal basis
+        //- Polynomial coefficients (nPoly x m), in the internal basis
         Eigen::MatrixXd polyCoeffs_;
 
         //- Relative misfit at the centres of the last fit
@@ -279,10 +279,12 @@ class RbfInterpolator
             Eigen::MatrixXd& AC
         ) const;
 
-        //- Evaluate at x with caller-provided work space
-        Vec3 evaluate
+        //- Evaluate at x into out (one value per fitted column) with
+        //  caller-provided work space
+        void evaluate
         (
             const Vec3& x,
+            double* out,
             Eigen::ArrayXd& r,
             Eigen::ArrayXd& phi,
             std::vector<PointSearch::Hit>& hits
@@ -316,11 +318,26 @@ public:
         //  untrustworthy; the previous fit is then kept.
         void fit(const PointArray& values);
 
+        //- Fit any number of columns at once (N x m): one solve with m
+        //  right-hand sides.  Evaluate them with the RowMatrix overload.
+        void fitColumns(const Eigen::MatrixXd& values);
+
         //- The interpolant at x (zero before the first fit())
         Vec3 evaluate(const Vec3& x) const;
 
-        //- The interpolant at every row of x; out is resized
+        //- The interpolant at every row of x; out is resized (a fit of
+        //  three columns)
         void evaluate(const PointArray& x, PointArray& out) const;
+
+        //- The interpolant of every fitted column at every row of x
+        //  (x.rows() x m); out is resized
+        void evaluate(const PointArray& x, RowMatrix& out) const;
+
+        //- Number of columns of the last fit (3 before the first)
+        int nColumns() const
+        {
+            return static_cast<int>(weights_.cols());
+        }
 
 
     // Access

@@ -9,6 +9,9 @@ License
 #include "PointSearch.H"
 
 #include <algorithm>
+#include <limits>
+#include <map>
+#include <memory>
 #include <sstream>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -23,6 +26,7 @@ rbfq::HybridBlend::HybridBlend
     points_(points),
     closest_(points.rows(), -1),
     distance_(points.rows(), 0.0),
+    gap_(points.rows(), 1.0),
     weight_()
 {
     if (nBoundary_ == 0)
@@ -48,7 +52,71 @@ rbfq::HybridBlend::HybridBlend
 }
 
 
+rbfq::HybridBlend::HybridBlend
+(
+    const PointArray& boundaryPoints,
+    const PointArray& points,
+    const std::vector<int>& bodies
+)
+:
+    HybridBlend(boundaryPoints, points)
+{
+    if (static_cast<int>(bodies.size()) != nBoundary_)
+    {
+        std::ostringstream msg;
+        msg << "HybridBlend: " << bodies.size() << " body labels for "
+            << nBoundary_ << " boundary points";
+        throw InputError("bodies", msg.str());
+    }
+
+    // One tree per body
+    std::map<int, std::vector<int>> members;
+    for (int j = 0; j < nBoundary_; ++j)
+    {
+        members[bodies[j]].push_back(j);
+    }
+    if (members.size() < 2 || points_.rows() == 0)
+    {
+        return;
+    }
+    std::vector<int> labels;
+    std::vector<std::unique_ptr<PointSearch>> trees;
+    for (const auto& m : members)
+    {
+        PointArray pts(m.second.size(), 3);
+        for (std::size_t k = 0; k < m.second.size(); ++k)
+        {
+            pts.row(k) = boundaryPoints.row(m.second[k]);
+        }
+        labels.push_back(m.first);
+        trees.emplace_back(new PointSearch(pts));
+    }
+
+    for (int i = 0; i < size(); ++i)
+    {
+        const Vec3 x(points_.row(i).transpose());
+        const int own = bodies[closest_[i]];
+        double d2 = std::numeric_limits<double>::max();
+        for (std::size_t b = 0; b < trees.size(); ++b)
+        {
+            if (labels[b] != own)
+            {
+                d2 = std::min(d2, trees[b]->nearest(x).second);
+            }
+        }
+        gap_[i] = gapFactorOf(d2 > 0 ? distance_[i]/d2 : 1.0);
+    }
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+double rbfq::HybridBlend::gapFactorOf(double s)
+{
+    const double t = std::min(std::max(s, 0.0), 1.0);
+    return (1 - t)*(1 - t)*(1 + 2*t);
+}
+
 
 double rbfq::HybridBlend::localMaxDistance() const
 {
@@ -66,7 +134,7 @@ void rbfq::HybridBlend::setWeight(const Weight& w)
     weight_.resize(distance_.size());
     for (std::size_t i = 0; i < distance_.size(); ++i)
     {
-        weight_[i] = w.value(distance_[i]);
+        weight_[i] = w.value(distance_[i])*gap_[i];
     }
 }
 

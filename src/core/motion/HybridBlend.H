@@ -28,8 +28,22 @@ Description
     creating a Wendland weight; pass apply() the motions of all boundary
     points, in the same global order.
 
-    Known weakness (METHOD.md section 3): where the closest point switches
-    between bodies moving differently, delta_q jumps.
+    The thesis's w(d) alone (blend thesis) tears the mesh where the closest
+    point switches between bodies that move differently (METHOD.md section
+    3): delta_q jumps there by w(d) times the difference of the two motions.
+    The gap-aware blend (the default) multiplies w(d) by a factor of the
+    point's place in the gap between its own body and the nearest other
+    one,
+
+        w = w(d1) g(s),  s = d1/d2,  g(s) = (1 - s)^2 (1 + 2 s),
+
+    d1 the distance to the closest centre (body A), d2 the distance to the
+    closest centre of any other body.  s is 0 at A's wall and 1 where the
+    closest body switches, so w is 0 on both sides of every switch and the
+    displacement is the (continuous) RBF there; g has a zero slope at both
+    ends, so the blend is C1 across the switch and keeps w(d) at the walls.
+    Bodies: each moving patch is one, the static patches together another
+    (the caller's labels); with a single body g = 1.
 
 Usage
     \verbatim
@@ -75,7 +89,10 @@ class HybridBlend
         //- Distance of each point to its closest boundary point
         std::vector<double> distance_;
 
-        //- w(distance) of each point (empty until setWeight)
+        //- Gap factor g(d1/d2) of each point (1: thesis blend or one body)
+        std::vector<double> gap_;
+
+        //- w(distance) g of each point (empty until setWeight)
         std::vector<double> weight_;
 
 
@@ -84,11 +101,22 @@ public:
     // Constructors
 
         //- From the reference positions of all boundary points and of the
-        //  points to move.  No boundary point throws InputError.
+        //  points to move: the thesis's blend, w(d) alone.  No boundary
+        //  point throws InputError.
         HybridBlend
         (
             const PointArray& boundaryPoints,
             const PointArray& points
+        );
+
+        //- The gap-aware blend: bodies holds the body of every boundary
+        //  point (any integers; one label per boundary point, else
+        //  InputError)
+        HybridBlend
+        (
+            const PointArray& boundaryPoints,
+            const PointArray& points,
+            const std::vector<int>& bodies
         );
 
 
@@ -108,6 +136,12 @@ public:
 
         //- Weight of the quaternion motion at point i (after setWeight)
         double weight(int i) const { return weight_[i]; }
+
+        //- Gap factor of point i (1 for the thesis's blend)
+        double gapFactor(int i) const { return gap_[i]; }
+
+        //- The gap factor g(s) = (1 - s)^2 (1 + 2 s), s clipped to [0, 1]
+        static double gapFactorOf(double s);
 
         //- Has setWeight been called?
         bool hasWeight() const

@@ -1,0 +1,127 @@
+/*---------------------------------------------------------------------------*\
+  rbfQuaternion: RBF/quaternion mesh motion for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "MotionMethod.H"
+
+#include <sstream>
+
+// * * * * * * * * * * * * * * * MotionSettings  * * * * * * * * * * * * * * //
+
+rbfq::MotionSettings::MotionSettings()
+:
+    method("hybrid"),
+    kernel("WendlandC2"),
+    kernelParameters(),
+    rbf(),
+    weight("Gaussian"),
+    weightParameters(),
+    hybridBlend("gapAware")
+{}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+rbfq::MotionMethod::MotionMethod
+(
+    const MethodContext& context,
+    const RbfOptions& options
+)
+:
+    settings_(context.settings),
+    points_(context.points),
+    kernel_
+    (
+        Kernel::New(context.settings.kernel, context.settings.kernelParameters)
+    ),
+    interpolator_(new RbfInterpolator(context.centres, kernel_, options))
+{
+    settings_.rbf = options;
+}
+
+
+std::unique_ptr<rbfq::MotionMethod> rbfq::MotionMethod::New
+(
+    const MethodContext& context
+)
+{
+    return MethodRegistry::create(context.settings.method, context, "method");
+}
+
+
+std::vector<std::string> rbfq::MotionMethod::names()
+{
+    return MethodRegistry::names();
+}
+
+
+rbfq::MotionMethod::~MotionMethod()
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void rbfq::MotionMethod::checkInput
+(
+    const PointArray& centreDisplacements,
+    const std::vector<RigidMotion>& centreMotions,
+    bool needMotions
+) const
+{
+    if (centreDisplacements.rows() != nCentres())
+    {
+        std::ostringstream msg;
+        msg << type() << ": " << centreDisplacements.rows()
+            << " centre displacements given for " << nCentres()
+            << " centres";
+        throw Error(msg.str());
+    }
+    if (needMotions && static_cast<int>(centreMotions.size()) != nCentres())
+    {
+        std::ostringstream msg;
+        msg << type() << ": " << centreMotions.size()
+            << " centre motions given for " << nCentres() << " centres";
+        throw Error(msg.str());
+    }
+}
+
+
+std::string rbfq::MotionMethod::description() const
+{
+    return std::string();
+}
+
+
+double rbfq::MotionMethod::localMaxDistance() const
+{
+    return 0;
+}
+
+
+void rbfq::MotionMethod::setMaxDistance(double)
+{}
+
+
+std::vector<double> rbfq::MotionMethod::state() const
+{
+    return std::vector<double>();
+}
+
+
+void rbfq::MotionMethod::setState(const std::vector<double>& s)
+{
+    if (!s.empty())
+    {
+        throw InputError
+        (
+            "state",
+            "method " + type() + " keeps no state, but one of "
+          + std::to_string(s.size()) + " values was given"
+        );
+    }
+}
+
+// ************************************************************************* //

@@ -1,0 +1,268 @@
+/*---------------------------------------------------------------------------*\
+  rbfQuaternion: RBF/quaternion mesh motion for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License version 3 or later.
+
+Class
+    rbfq::MotionMethod
+
+Description
+    Base of the motion methods: how the interior points follow the motion
+    of the boundary centres.  A method is set up once from the reference
+    centres and the reference points to move (its RBF system is factorized
+    there) and then, every step, turns the centres' displacements and rigid
+    motions into the points' displacements.
+
+    The methods are a family like the kernels and the weights: each model
+    in its own folder, registered by name in MethodRegistry with
+    RBFQ_ADD_METHOD; the registry is the one list of names (the OpenFOAM
+    layer's error for an unknown `method` lists it).  The library's:
+
+      - rbf:            RBF interpolation of the displacements;
+      - hybrid:         RBF blended with the closest boundary point's rigid
+                        motion (the thesis's method, repaired where the
+                        closest point switches between bodies);
+      - rigidMotionRbf: RBF interpolation of the rigid motions themselves
+                        (screw motions), applied at every point.
+
+    A method may carry a state from step to step (rigidMotionRbf: the branch
+    of each centre's rotation, for rotations beyond 180 degrees); state()
+    and setState() let the caller write it with the time and read it back
+    on a restart.
+
+SourceFiles
+    MotionMethod.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef rbfq_MotionMethod_H
+#define rbfq_MotionMethod_H
+
+#include "rbfqTypes.H"
+#include "Registry.H"
+#include "Kernel.H"
+#include "RbfInterpolator.H"
+#include "RigidMotion.H"
+#include "Weight.H"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+// * * * * * * * * * * * * * * * * Macros  * * * * * * * * * * * * * * * * //
+
+#ifndef RBFQ_CONCAT
+#define RBFQ_CONCAT_(a, b) a##b
+#define RBFQ_CONCAT(a, b) RBFQ_CONCAT_(a, b)
+#endif
+
+//- Register the method class Type under Name in
+//  rbfq::MotionMethod::MethodRegistry (at namespace scope in its .C, no
+//  semicolon after it)
+#define RBFQ_ADD_METHOD(Type, Name)                                           \
+    namespace                                                                 \
+    {                                                                         \
+        const ::rbfq::MotionMethod::MethodRegistry::Registration              \
+        RBFQ_CONCAT(addToMethods, __LINE__)                                   \
+        (                                                                     \
+            Name,                                                             \
+            &::rbfq::MotionMethod::make<Type>                                 \
+        );                                                                    \
+    }
+
+
+namespace rbfq
+{
+
+//- All settings of a mesh motion
+struct MotionSettings
+{
+    //- The method's name (MotionMethod::MethodRegistry)
+    std::string method;
+
+    //- The RBF kernel and its parameter
+    std::string kernel;
+    KernelParameters kernelParameters;
+
+    //- Polynomial, solver, regularization, conditioning
+    RbfOptions rbf;
+
+    //- Hybrid: the weighting function and its parameters
+    std::string weight;
+    WeightParameters weightParameters;
+
+    //- Hybrid: gapAware (the weight also falls to 0 where the closest
+    //  point switches to another body) or thesis (w(d) alone)
+    std::string hybridBlend;
+
+    //- Defaults: hybrid, WendlandC2, Gaussian weight, gapAware
+    MotionSettings();
+};
+
+
+//- Wall-clock seconds spent in the parts of one step
+struct MotionTimings
+{
+    double fit;
+    double evaluate;
+    double blend;
+
+    MotionTimings() : fit(0), evaluate(0), blend(0) {}
+
+    double total() const { return fit + evaluate + blend; }
+};
+
+
+//- What a method is constructed from (references: valid during the
+//  construction only)
+struct MethodContext
+{
+    //- Reference positions of the centres
+    const PointArray& centres;
+
+    //- Reference positions of the points to move
+    const PointArray& points;
+
+    //- The settings
+    const MotionSettings& settings;
+
+    //- Body of each centre (hybrid gapAware): centres of one body move
+    //  alike; empty: each centre is its own body
+    const std::vector<int>& centreBodies;
+
+    MethodContext
+    (
+        const PointArray& c,
+        const PointArray& p,
+        const MotionSettings& s,
+        const std::vector<int>& b
+    )
+    :
+        centres(c),
+        points(p),
+        settings(s),
+        centreBodies(b)
+    {}
+};
+
+
+class MotionMethod
+{
+public:
+
+    //- The table of methods
+    typedef Registry<MotionMethod, MethodContext> MethodRegistry;
+
+    //- A factory for MethodRegistry::Registration: new M(context)
+    template<class M>
+    static std::unique_ptr<MotionMethod> make(const MethodContext& c)
+    {
+        return std::unique_ptr<MotionMethod>(new M(c));
+    }
+
+
+protected:
+
+    // Protected data
+
+        //- Settings
+        MotionSettings settings_;
+
+        //- Reference positions of the points to move
+        PointArray points_;
+
+        //- The kernel, shared with the interpolator
+        std::shared_ptr<const Kernel> kernel_;
+
+        //- The factorized RBF system
+        std::unique_ptr<RbfInterpolator> interpolator_;
+
+
+    // Protected Member Functions
+
+        //- Check the sizes of one step's input (Error if wrong)
+        void checkInput
+        (
+            const PointArray& centreDisplacements,
+            const std::vector<RigidMotion>& centreMotions,
+            bool needMotions
+        ) const;
+
+
+public:
+
+    // Constructors
+
+        //- Set up the RBF system of the context's centres with the given
+        //  RBF options (a method may change the user's, e.g. a default)
+        MotionMethod(const MethodContext& context, const RbfOptions& options);
+
+        MotionMethod(const MotionMethod&) = delete;
+        MotionMethod& operator=(const MotionMethod&) = delete;
+
+
+    //- Select by context.settings.method (InputError "method" listing the
+    //  names if unknown)
+    static std::unique_ptr<MotionMethod> New(const MethodContext& context);
+
+    //- Registered method names
+    static std::vector<std::string> names();
+
+
+    //- Destructor
+    virtual ~MotionMethod();
+
+
+    // Member Functions
+
+        //- The method's name
+        virtual std::string type() const = 0;
+
+        //- Extra words for the set-up log line (e.g. ", weight Gaussian")
+        virtual std::string description() const;
+
+        //- Does solve() use the centres' rigid motions?
+        virtual bool usesCentreMotions() const = 0;
+
+        //- Largest distance from a point to its closest centre (hybrid;
+        //  0 otherwise)
+        virtual double localMaxDistance() const;
+
+        //- Set the global largest distance (hybrid's Wendland weights)
+        virtual void setMaxDistance(double maxDistance);
+
+        //- Displacement of the points for the centres' displacements and
+        //  rigid motions
+        virtual void solve
+        (
+            const PointArray& centreDisplacements,
+            const std::vector<RigidMotion>& centreMotions,
+            PointArray& displacement,
+            MotionTimings& timings
+        ) = 0;
+
+        //- The state carried from step to step (empty if none)
+        virtual std::vector<double> state() const;
+
+        //- Restore a state() (InputError "state" if it does not fit)
+        virtual void setState(const std::vector<double>& s);
+
+        //- The settings
+        const MotionSettings& settings() const { return settings_; }
+
+        //- The RBF interpolator
+        const RbfInterpolator& interpolator() const { return *interpolator_; }
+
+        //- Number of centres
+        int nCentres() const { return interpolator_->nCentres(); }
+
+        //- Number of points moved
+        int nPoints() const { return static_cast<int>(points_.rows()); }
+};
+
+} // End namespace rbfq
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,191 @@
+/*---------------------------------------------------------------------------*\
+  rbfQuaternion: RBF/quaternion mesh motion for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "RigidMotionRbfMethod.H"
+#include "Twist.H"
+#include "stopWatch.H"
+
+#include <cmath>
+#include <sstream>
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+RBFQ_ADD_METHOD(rbfq::RigidMotionRbfMethod, "rigidMotionRbf")
+
+const int rbfq::RigidMotionRbfMethod::stateSize;
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+rbfq::RigidMotionRbfMethod::RigidMotionRbfMethod(const MethodContext& context)
+:
+    MotionMethod(context, context.settings.rbf),
+    origin_
+    (
+        context.centres.rows()
+      ? Vec3
+        (
+            0.5
+           *(
+                context.centres.colwise().minCoeff()
+              + context.centres.colwise().maxCoeff()
+            ).transpose()
+        )
+      : Vec3::Zero()
+    ),
+    omega_(context.centres.rows(), Vec3::Zero()),
+    moment_(context.centres.rows(), Vec3::Zero()),
+    field_()
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+std::string rbfq::RigidMotionRbfMethod::type() const
+{
+    return "rigidMotionRbf";
+}
+
+
+void rbfq::RigidMotionRbfMethod::solve
+(
+    const PointArray& centreDisplacements,
+    const std::vector<RigidMotion>& centreMotions,
+    PointArray& displacement,
+    MotionTimings& timings
+)
+{
+    checkInput(centreDisplacements, centreMotions, true);
+    const int n = nCentres();
+
+    stopWatch watch;
+
+    // The centres' twists, each on the branch closest to its last one
+    Eigen::MatrixXd xi(n, stateSize);
+    for (int j = 0; j < n; ++j)
+    {
+        // x -> Q x + T is y -> Q y + T + Q o - o about the origin o
+        const RigidMotion& m = centreMotions[j];
+        const Vec3 w(twist::rotationVector(m.rotation, omega_[j]));
+        const Vec3 t(m.translation + (m.rotation*origin_ - origin_));
+        const Vec3 v(twist::moment(w, t, moment_[j]));
+        xi.block<1, 3>(j, 0) = w.transpose();
+        xi.block<1, 3>(j, 3) = v.transpose();
+    }
+    if (!xi.allFinite())
+    {
+        throw NumericalError
+        (
+            "rigidMotionRbf: a centre's motion is not finite (NaN or"
+            " infinite displacement or rotation)"
+        );
+    }
+
+    // Only the components that are not zero everywhere (2D: three)
+    std::vector<int> active;
+    for (int c = 0; c < stateSize; ++c)
+    {
+        if (xi.col(c).cwiseAbs().maxCoeff() > 0)
+        {
+            active.push_back(c);
+        }
+    }
+
+    displacement.resize(points_.rows(), 3);
+    if (active.empty())
+    {
+        displacement.setZero();
+        timings.fit = watch.lap();
+        timings.evaluate = 0;
+        timings.blend = 0;
+    }
+    else
+    {
+        Eigen::MatrixXd values(n, active.size());
+        for (std::size_t k = 0; k < active.size(); ++k)
+        {
+            values.col(k) = xi.col(active[k]);
+        }
+        interpolator_->fitColumns(values);
+        timings.fit = watch.lap();
+
+        interpolator_->evaluate(points_, field_);
+        timings.evaluate = watch.lap();
+
+        double full[stateSize];
+        for (Eigen::Index i = 0; i < points_.rows(); ++i)
+        {
+            for (int c = 0; c < stateSize; ++c)
+            {
+                full[c] = 0;
+            }
+            for (std::size_t k = 0; k < active.size(); ++k)
+            {
+                full[active[k]] = field_(i, k);
+            }
+            const Vec3 w(full[0], full[1], full[2]);
+            const Vec3 v(full[3], full[4], full[5]);
+            const Vec3 y(points_.row(i).transpose() - origin_);
+            displacement.row(i) = twist::displacement(w, v, y).transpose();
+        }
+        timings.blend = watch.lap();
+    }
+
+    // Only a step that succeeded moves the branches on
+    for (int j = 0; j < n; ++j)
+    {
+        omega_[j] = xi.block<1, 3>(j, 0).transpose();
+        moment_[j] = xi.block<1, 3>(j, 3).transpose();
+    }
+}
+
+
+std::vector<double> rbfq::RigidMotionRbfMethod::state() const
+{
+    std::vector<double> s;
+    s.reserve(stateSize*omega_.size());
+    for (std::size_t j = 0; j < omega_.size(); ++j)
+    {
+        for (int d = 0; d < 3; ++d)
+        {
+            s.push_back(omega_[j][d]);
+        }
+        for (int d = 0; d < 3; ++d)
+        {
+            s.push_back(moment_[j][d]);
+        }
+    }
+    return s;
+}
+
+
+void rbfq::RigidMotionRbfMethod::setState(const std::vector<double>& s)
+{
+    if (s.size() != stateSize*omega_.size())
+    {
+        std::ostringstream msg;
+        msg << "rigidMotionRbf: the state has " << s.size() << " values, "
+            << stateSize*omega_.size() << " expected (" << stateSize
+            << " per centre, " << omega_.size() << " centres): it was"
+            << " written for other centres";
+        throw InputError("state", msg.str());
+    }
+    for (std::size_t j = 0; j < omega_.size(); ++j)
+    {
+        for (int d = 0; d < 3; ++d)
+        {
+            omega_[j][d] = s[stateSize*j + d];
+            moment_[j][d] = s[stateSize*j + 3 + d];
+        }
+        if (!omega_[j].allFinite() || !moment_[j].allFinite())
+        {
+            throw InputError("state", "rigidMotionRbf: non-finite state");
+        }
+    }
+}
+
+// ************************************************************************* //

@@ -1,0 +1,124 @@
+/*---------------------------------------------------------------------------*\
+  rbfQuaternion: RBF/quaternion mesh motion for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License version 3 or later.
+
+Class
+    rbfq::RigidMotionRbfMethod
+
+Description
+    Method rigidMotionRbf (METHOD.md section 3b): the rigid motions of the
+    centres themselves are interpolated, and every point moves by the rigid
+    motion interpolated at it.
+
+    Each centre's quaternion Q_j and translation T_j (x -> Q x Q* + T) are
+    written as a twist xi_j = (omega_j, v_j) (see Twist.H): omega_j the
+    rotation vector, on the branch continuous in time, and v_j the moment
+    with V(omega_j) v_j = T_j.  The six components are interpolated with
+    the RBF (one fit with six right-hand sides, three in 2D, where only the
+    rotation about the plane's normal and the in-plane moment are not
+    zero), and a point x0 moves to exp(xi(x0)) x0.
+
+    Why twists, rather than rotation vectors with a translation about some
+    origin, or dual-quaternion blending:
+      - a twist changes linearly with the origin, and RBF interpolation is
+        linear in the data, so the interpolated motion does not depend on
+        where the origin is (no pivot to choose);
+      - a body turning about its own hinge or centre gives the twist of a
+        turn about that line, and a fraction of it is a smaller turn about
+        the same line: cells near a rotating body turn with it rigidly and
+        the twist spreads smoothly into the mesh, instead of the chords of
+        an interpolated displacement that shrink and shear cells;
+      - rotation vectors have no limit on the angle: a body turned by a
+        full turn or more, inside a fixed outer boundary, is a smooth spiral
+        of the mesh, where a normalized blend of quaternions (or dual
+        quaternions) degenerates at 360 degrees (q and -q);
+      - no closest point is involved: the field is as smooth as the RBF, with
+        any number of bodies moving differently and beside fixed walls;
+      - a pure translation is exactly the rbf method.
+
+    The twists are taken about the centre of the centres' bounding box,
+    which moves with the case: the arithmetic, not only the mathematics, is
+    then the same for a shifted case.
+
+    Properties (unit-tested): the centres' motions are reproduced exactly;
+    shifting the whole case with its motion gives the same relative motion;
+    with the polynomial (the default for this method), a motion common to
+    all centres moves every point rigidly to round-off.
+
+    Continuity in time: the branch of each centre's rotation is chosen
+    closest to its previous step's, so a rotation goes past 180 degrees
+    without a flip.  That is the method's only memory (state()): the motion
+    itself is computed from the reference and the current boundary, and the
+    state is written with each time so that a restart goes on on the same
+    branch.
+
+SourceFiles
+    RigidMotionRbfMethod.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef rbfq_RigidMotionRbfMethod_H
+#define rbfq_RigidMotionRbfMethod_H
+
+#include "MotionMethod.H"
+
+namespace rbfq
+{
+
+class RigidMotionRbfMethod
+:
+    public MotionMethod
+{
+    // Private data
+
+        //- Origin of the twists: the centre of the centres' bounding box
+        //  (it moves with the case, so that shifting the case changes
+        //  nothing, not even the round-off)
+        Vec3 origin_;
+
+        //- Rotation vector of every centre at the last step
+        std::vector<Vec3> omega_;
+
+        //- Twist moment of every centre at the last step (about origin_)
+        std::vector<Vec3> moment_;
+
+        //- Scratch: the interpolated components at the points
+        RowMatrix field_;
+
+
+public:
+
+    //- Number of values per centre in state(): omega and v
+    static const int stateSize = 6;
+
+    //- Set up: factorize the RBF system
+    explicit RigidMotionRbfMethod(const MethodContext& context);
+
+    virtual std::string type() const;
+
+    virtual bool usesCentreMotions() const { return true; }
+
+    virtual void solve
+    (
+        const PointArray& centreDisplacements,
+        const std::vector<RigidMotion>& centreMotions,
+        PointArray& displacement,
+        MotionTimings& timings
+    );
+
+    //- omega_x, omega_y, omega_z, v_x, v_y, v_z of every centre
+    virtual std::vector<double> state() const;
+
+    virtual void setState(const std::vector<double>& s);
+
+    //- Rotation vector of centre j at the last step
+    const Vec3& rotationVector(int j) const { return omega_[j]; }
+};
+
+} // End namespace rbfq
+
+#endif
+
+// ************************************************************************* //
