@@ -20,11 +20,22 @@ Group
     grpMeshMotionSolvers
 
 Description
-    Mesh motion by radial-basis-function (RBF) interpolation of the boundary
-    displacement, optionally blended with the rigid motion (quaternion and
-    translation) of the closest boundary point: the "hybrid" method, in which
-    the quaternion motion rules near walls, so that boundary-layer cells keep
-    their shape, and the RBF far from them.
+    Mesh motion by radial-basis-function (RBF) interpolation from the
+    boundary, with three methods:
+      - rbf: the RBF interpolation of the boundary displacement;
+      - hybrid: the RBF blended with the rigid motion (quaternion and
+        translation) of the closest boundary point, in which the quaternion
+        motion rules near walls, so that boundary-layer cells keep their
+        shape, and the RBF far from them; the blend falls to the RBF where
+        the closest boundary point switches to another body (hybridBlend
+        gapAware), or is the thesis's w(d) (hybridBlend thesis);
+      - rigidMotionRbf: the boundary points' rigid motions themselves, as
+        twists (rotation vector and moment), are interpolated and applied at
+        every point: large rotations (past 180 degrees and full turns),
+        several bodies moving differently, bodies beside fixed walls.  It
+        keeps the branch of every boundary rotation from step to step and
+        writes it with every time to <time>/uniform/rbfQuaternionState, read
+        back when a run starts from that time (restart).
 
     Every step:
       - the motion of each moving patch is taken from its solid-body motion
@@ -69,12 +80,13 @@ Usage
             flap    {}      // motion from 0/pointDisplacement
         }
         staticPatches       (outer);
-        method              hybrid;
+        method              hybrid;     // or rbf, rigidMotionRbf
         kernel              WendlandC2;
         supportRadius       11;
         polynomial          false;
         weight              Gaussian;
         weightShapeParameter 1;
+        hybridBlend         gapAware;
     }
     \endverbatim
 
@@ -83,16 +95,17 @@ Usage
         Property      | Description                         | Type | Reqd | Deflt
         movingPatches | dictionary patch -> motion, or list of names (motion from pointDisplacement) | dict/wordList | yes |
         staticPatches | patches that do not move            | wordList | no | all non-constraint patches not moving
-        method        | rbf or hybrid                       | word   | no  | hybrid
+        method        | rbf, hybrid or rigidMotionRbf       | word   | no  | hybrid
         kernel        | RBF kernel (see below)              | word   | yes |
         supportRadius | support radius of a compact kernel  | scalar | compact kernels |
         shapeParameter| shape parameter of a global kernel  | scalar | global kernels |
-        polynomial    | add a linear polynomial to the RBF  | bool   | no  | false (true for multiquadric, thinPlateSpline)
+        polynomial    | add a linear polynomial to the RBF  | bool   | no  | false (true for multiquadric, thinPlateSpline, rigidMotionRbf)
         solver        | automatic, cholesky or indefinite   | word   | no  | automatic
         regularization| added to the RBF matrix's diagonal  | scalar | no  | 0
         maxConditionNumber | largest accepted condition estimate | scalar | no | 1e12
         weight        | hybrid weighting function           | word   | hybrid | Gaussian
         weightShapeParameter | shape parameter of the weight | scalar | no | 1
+        hybridBlend   | hybrid: gapAware (w falls to 0 where the closest body switches) or thesis | word | no | gapAware
         checkMotion   | a step that gives an invalid mesh: warn, stop (FatalError, mesh not moved) or none | word | no | warn
     \endtable
 
