@@ -10,7 +10,9 @@
 # mirror plane); then at each time
 #     checkMesh -time T      and      postProcess (the function object)
 # must report the same, non-zero, number.  The undeformed mesh (time 0)
-# must have none.
+# must have none.  The wrongly oriented face pyramids too: checkMesh's
+# "Error in face pyramids: N faces are incorrectly oriented" is the
+# function object's wrongPyramids at every time.
 #------------------------------------------------------------------------------
 # shellcheck disable=SC1091
 . "$(dirname "$0")/testFunctions"
@@ -113,6 +115,26 @@ functionObjectCount()
         postProcessing/quality/0/meshQualityMetrics.dat
 }
 
+# checkMesh's count of wrongly oriented face pyramids at a time (after
+# checkMeshCount has run there)
+checkMeshPyramids()
+{
+    local n
+    n="$(sed -n 's/.*Error in face pyramids: \([0-9]*\) faces.*/\1/p' \
+        "log.checkMesh.$1" | head -1)"
+    echo "${n:-0}"
+}
+
+# The function object's wrongPyramids at a time (by the column's name)
+functionObjectPyramids()
+{
+    awk -v t="$1" '
+        /^#/ { sub(/^#/, ""); if ($1 == "Time") for (i = 1; i <= NF; i++) col[$i] = i; next }
+        $1 == t { n = $(col["wrongPyramids"]) }
+        END { print (n == "" ? "none" : n) }' \
+        postProcessing/quality/0/meshQualityMetrics.dat
+}
+
 # Run one case: its mesh in constant/polyMesh, deformed ones in 1 and 2
 compareCounts()
 {
@@ -140,6 +162,14 @@ compareCounts()
             pass "$name: deformed mesh $t: $f inverted cells, as checkMesh"
         else
             fail "$name: deformed mesh $t: checkMesh $c, function object $f (see $PWD)"
+        fi
+        c="$(checkMeshPyramids $t)"; f="$(functionObjectPyramids $t)"
+        if [ "$c" -gt 0 ] 2>/dev/null && [ "$f" = "$c" ]
+        then
+            pass "$name: deformed mesh $t: $f wrong face pyramids, as checkMesh"
+        else
+            fail "$name: deformed mesh $t: wrong face pyramids: checkMesh $c," \
+                "function object $f (see $PWD)"
         fi
     done
     if [ -f 1/fSizeShape ] && [ -f 1/fShape ] && [ -f 1/fSize ]

@@ -4,10 +4,12 @@
 # around a square that rotates one degree per time step (moveDynamicMesh,
 # displacementLaplacian, solidBody rotation of the inner wall), with
 # stopAtInverted, omega, patches and distance.  Checks:
-#   - the run ends cleanly (exit 0, "End") at the first inverted cells, long
-#     before endTime, with the message, the last valid time and the critical
+#   - the run ends cleanly (exit 0, "End") at the first invalid cells
+#     (OpenFOAM's criterion: a non-positive volume or a wrongly oriented
+#     face pyramid; here the face pyramids turn over first), long before
+#     endTime, with the message, the last valid time and the critical
 #     angle; the time of the inversion is not written;
-#   - the table: a row per time step from the start, inverted 0 up to the
+#   - the table: a row per time step from the start, invalid 0 up to the
 #     last row, > 0 there; the angle column is the critical angle; near-wall
 #     columns with fewer cells;
 #   - the fields at the write times;
@@ -24,35 +26,7 @@ case="$RBFQ_TEST_DIR/qualityStopAtInverted"
 rm -rf "$case"; mkdir -p "$case/system" "$case/constant" "$case/0"
 cd "$case" || exit 1
 
-cat > system/blockMeshDict <<'EOF'
-FoamFile { version 2.0; format ascii; class dictionary; object blockMeshDict; }
-vertices
-(
-    (-0.5 -0.5 0) (0.5 -0.5 0) (0.5 0.5 0) (-0.5 0.5 0)
-    (-2 -2 0) (2 -2 0) (2 2 0) (-2 2 0)
-    (-0.5 -0.5 0.1) (0.5 -0.5 0.1) (0.5 0.5 0.1) (-0.5 0.5 0.1)
-    (-2 -2 0.1) (2 -2 0.1) (2 2 0.1) (-2 2 0.1)
-);
-blocks
-(
-    hex (4 5 1 0 12 13 9 8) (16 8 1) simpleGrading (1 0.3 1)
-    hex (5 6 2 1 13 14 10 9) (16 8 1) simpleGrading (1 0.3 1)
-    hex (6 7 3 2 14 15 11 10) (16 8 1) simpleGrading (1 0.3 1)
-    hex (7 4 0 3 15 12 8 11) (16 8 1) simpleGrading (1 0.3 1)
-);
-boundary
-(
-    inner { type wall; faces ((0 8 9 1) (1 9 10 2) (2 10 11 3) (3 11 8 0)); }
-    outer { type patch; faces ((4 5 13 12) (5 6 14 13) (6 7 15 14) (7 4 12 15)); }
-    frontAndBack
-    {
-        type empty;
-        faces ((4 5 1 0) (5 6 2 1) (6 7 3 2) (7 4 0 3)
-               (12 13 9 8) (13 14 10 9) (14 15 11 10) (15 12 8 11));
-    }
-);
-EOF
-writeQualityControlDict moveDynamicMesh 30 0.1 25 10 \
+writeQualityControlDict moveDynamicMesh 30 0.1 10 10 \
     "runTimeModifiable false;" <<'EOF'
         patches         (inner);
         distance        0.3;
@@ -61,46 +35,13 @@ writeQualityControlDict moveDynamicMesh 30 0.1 25 10 \
         writePrecision  10;
 EOF
 writeFvFiles
-cat >> system/fvSolution <<'EOF'
-solvers
-{
-    "cellDisplacement.*"
-    { solver PCG; preconditioner DIC; tolerance 1e-10; relTol 0; }
-}
-EOF
+writeRotatingOGrid 'inverseDistance (inner)'
 cat > system/decomposeParDict <<'EOF'
 FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
 numberOfSubdomains 2;
 method          simple;
 coeffs          { n (2 1 1); }
 EOF
-cat > constant/dynamicMeshDict <<'EOF'
-FoamFile { version 2.0; format ascii; class dictionary; object dynamicMeshDict; }
-dynamicFvMesh   dynamicMotionSolverFvMesh;
-motionSolverLibs ("libfvMotionSolvers.so");
-motionSolver    displacementLaplacian;
-displacementLaplacianCoeffs { diffusivity inverseDistance (inner); }
-EOF
-cat > 0/pointDisplacement <<'EOF'
-FoamFile { version 2.0; format ascii; class pointVectorField; object pointDisplacement; }
-dimensions      [0 1 0 0 0 0 0];
-internalField   uniform (0 0 0);
-boundaryField
-{
-    inner
-    {
-        type            solidBodyMotionDisplacement;
-        solidBodyMotionFunction rotatingMotion;
-        origin          (0 0 0);
-        axis            (0 0 1);
-        omega           0.17453292519943295;
-        value           uniform (0 0 0);
-    }
-    outer { type fixedValue; value uniform (0 0 0); }
-    frontAndBack { type empty; }
-}
-EOF
-
 blockMesh > log.blockMesh 2>&1 || { fail "blockMesh"; finish; }
 
 table=postProcessing/quality/0/meshQualityMetrics.dat
@@ -131,11 +72,18 @@ else
     fail "did not stop early (last row at $stopTime)"
 fi
 
-# Table: a row per step from 0; inverted (column 8, after time and angle)
-# 0 up to the last row, positive there; near cells fewer than all cells
+# Table: a row per step from 0; invalid (found by its header name: the
+# validity columns come after the near-wall ones) 0 up to the last row,
+# positive there; near cells fewer than all cells
 if awk -v crit="$critical" '
-    !/^#/ {
-        n++; t[n] = $1; a[n] = $2; inv[n] = $8; cells = $3; near = $9
+    /^#/ {
+        sub(/^#/, "")
+        if ($1 == "Time") for (i = 1; i <= NF; i++) col[$i] = i
+        next
+    }
+    {
+        n++; t[n] = $1; a[n] = $(col["angle"]); inv[n] = $(col["invalid"])
+        cells = $(col["cells"]); near = $(col["near:cells"])
     }
     END {
         ok = (t[1] == 0) && (inv[n] > 0) && (near > 0) && (near < cells)
@@ -146,7 +94,7 @@ if awk -v crit="$critical" '
         exit !ok
     }' "$table"
 then
-    pass "table: one row per step, inverted only in the last row, critical angle"
+    pass "table: one row per step, invalid only in the last row, critical angle"
 else
     fail "table content (see $case/$table)"
 fi
@@ -158,12 +106,12 @@ else
     pass "the inverted time $stopTime is not written"
 fi
 
-if [ -f 2.5/fSize ] && [ -f 2.5/fShape ] && [ -f 2.5/fSizeShape ] \
-    && [ -f 5/fSizeShape ]
+if [ -f 1/fSize ] && [ -f 1/fShape ] && [ -f 1/fSizeShape ] \
+    && [ -f 2/fSizeShape ]
 then
     pass "fields at the write times"
 else
-    fail "fields fSize, fShape, fSizeShape missing in 2.5 or 5"
+    fail "fields fSize, fShape, fSizeShape missing in 1 or 2"
 fi
 
 # Post-processing the written times gives the run's rows again

@@ -405,6 +405,118 @@ MeshConnectivity singleTet()
     return connect(4, std::vector<Cell>{tetCell(0, 1, 2, 3)});
 }
 
+
+//- OpenFOAM's face centre and area vector (primitiveMeshFaceCentresAndAreas)
+//  written out: triangles fanned about the point average, centres weighted
+//  by the triangles' area magnitudes
+void foamFace(const PointArray& p, const Face& f, Vec3& centre, Vec3& area)
+{
+    const auto x = [&](const int i) -> Vec3 { return p.row(f[i]).transpose(); };
+    const int n = static_cast<int>(f.size());
+    Vec3 avg = Vec3::Zero();
+    for (int i = 0; i < n; ++i)
+    {
+        avg += x(i);
+    }
+    avg /= n;
+    Vec3 sumN = Vec3::Zero(), sumAc = Vec3::Zero();
+    double sumA = 0;
+    for (int i = 0; i < n; ++i)
+    {
+        const Vec3 t = (x((i + 1) % n) - x(i)).cross(avg - x(i));
+        sumN += t;
+        sumA += t.norm();
+        sumAc += t.norm()*(x(i) + x((i + 1) % n) + avg);
+    }
+    centre = n == 3 ? avg : Vec3(sumAc/(3*sumA));
+    area = 0.5*sumN;
+}
+
+
+//- OpenFOAM's cell centre and volume (primitiveMeshCellCentresAndVols) of a
+//  cell given by outward faces
+Vec3 foamCellCentre(const PointArray& p, const Cell& cell, double& volume)
+{
+    Vec3 cEst = Vec3::Zero();
+    std::vector<Vec3> fc(cell.size()), fa(cell.size());
+    for (std::size_t i = 0; i < cell.size(); ++i)
+    {
+        foamFace(p, cell[i], fc[i], fa[i]);
+        cEst += fc[i];
+    }
+    cEst /= double(cell.size());
+    double v3 = 0;
+    Vec3 sum = Vec3::Zero();
+    for (std::size_t i = 0; i < cell.size(); ++i)
+    {
+        const double pyr3 = fa[i].dot(fc[i] - cEst);
+        v3 += pyr3;
+        sum += pyr3*(0.75*fc[i] + 0.25*cEst);
+    }
+    volume = v3/3;
+    return sum/v3;
+}
+
+
+//- Harmonic mean of the tetrahedron shapes of OpenFOAM's decomposition of
+//  a cell: (cell centre, edge, face centre), written out.  A face with a
+//  tetrahedron that is not positive: 0, or with warpedAsPiece one piece,
+//  Knupp's formula on the means of its tetrahedra's det T and trace(T^T T)
+double decompositionShape
+(
+    const PointArray& p,
+    const Cell& cell,
+    const bool warpedAsPiece = false
+)
+{
+    const auto x = [&](const int i) -> Vec3 { return p.row(i).transpose(); };
+    double volume;
+    const Vec3 cc = foamCellCentre(p, cell, volume);
+    double sumInverse = 0;
+    int n = 0;
+    for (const Face& f : cell)
+    {
+        Vec3 fc, fa;
+        foamFace(p, f, fc, fa);
+        const int m = static_cast<int>(f.size());
+        std::vector<double> shapes;
+        double sumDet = 0, sumTrace = 0;
+        for (int i = 0; i < m; ++i)
+        {
+            const Vec3 a = x(f[i]), b = x(f[(i + 1) % m]);
+            shapes.push_back(KnuppMetrics::tetShape(cc, a, b, fc));
+            // T = A W^-1: det T = det A / det W, det W = 1/sqrt(2);
+            // trace(T^T T) = |A W^-1|^2
+            Eigen::Matrix3d A;
+            A << a - cc, b - cc, fc - cc;
+            const Eigen::Matrix3d W = KnuppMetrics::equilateralTetJacobian();
+            sumDet += A.determinant()*std::sqrt(2.0);
+            sumTrace += (A*W.inverse()).squaredNorm();
+        }
+        const bool allPositive =
+            *std::min_element(shapes.begin(), shapes.end()) > 0;
+        if (!allPositive && !warpedAsPiece)
+        {
+            return 0;
+        }
+        if (allPositive)
+        {
+            for (const double s : shapes)
+            {
+                sumInverse += 1/s;
+                ++n;
+            }
+        }
+        else
+        {
+            const double d = sumDet/m, t = sumTrace/m;
+            sumInverse += t/(3*std::cbrt(d*d));
+            ++n;
+        }
+    }
+    return n/sumInverse;
+}
+
 } // End anonymous namespace
 
 
@@ -738,9 +850,9 @@ TEST(QualityCells, SplitFaceHexIsDecomposed)
 {
     // A cube whose top face is split into four (the cell next to a refined
     // one): pentagons on the sides, so the cell is cut into tetrahedra
-    // (average of the cell's points, face edge, average of the face's
-    // points).  Checked against that decomposition written out here, on
-    // the cell's points moved at random.
+    // (OpenFOAM's cell centre, face edge, OpenFOAM's face centre).  Checked
+    // against that decomposition written out here, on the cell's points
+    // moved at random.
     const Block cube(1);
     PointArray p(13, 3);
     p.topRows(8) = cube.points;
@@ -776,41 +888,19 @@ TEST(QualityCells, SplitFaceHexIsDecomposed)
     MeshQuality::Values values;
     q.evaluate(moved, values);
 
-    const auto x = [&](const int i) -> Vec3
-    {
-        return moved.row(i).transpose();
-    };
-    Vec3 cc = Vec3::Zero();
-    for (int i = 0; i < 13; ++i)
-    {
-        cc += x(i);
-    }
-    cc /= 13;
-    double sumInverse = 0;
-    int n = 0;
-    for (const Face& f : cell)
-    {
-        Vec3 fc = Vec3::Zero();
-        for (const int i : f)
-        {
-            fc += x(i);
-        }
-        fc /= double(f.size());
-        for (std::size_t i = 0; i < f.size(); ++i)
-        {
-            const double s =
-                KnuppMetrics::tetShape(cc, x(f[i]), x(f[(i + 1) % f.size()]), fc);
-            ASSERT_GT(s, 0);
-            sumInverse += 1/s;
-            ++n;
-        }
-    }
-    EXPECT_EQ(n, 4 + 4*5 + 4*4);
-    EXPECT_NEAR(values.shape[0], n/sumInverse, 1e-12);
+    // Every tetrahedron positive (decompositionShape is 0 otherwise)
+    const double expected = decompositionShape(moved, cell);
+    ASSERT_GT(expected, 0);
+    double volume;
+    foamCellCentre(moved, cell, volume);
+    EXPECT_NEAR(values.shape[0], expected, 1e-12);
+    EXPECT_NEAR(values.measure[0], volume, 1e-12);
     EXPECT_EQ(values.nInverted, 0);
+    EXPECT_EQ(values.nInvalid, 0);
 
     // Unmoved: the decomposition of a cube is not 1 (see MeshQuality.H)
     q.evaluate(p, values);
+    EXPECT_NEAR(values.shape[0], decompositionShape(p, cell), 1e-12);
     EXPECT_LT(values.shape[0], 0.9);
     EXPECT_GT(values.shape[0], 0.7);
 }
@@ -835,6 +925,8 @@ TEST(QualityCells, VolumesOfAJitteredBlockAddUp)
         }
         EXPECT_NEAR(sum, 1, 1e-12);
         EXPECT_EQ(v.nInverted, 0);
+        EXPECT_EQ(v.nWrongPyramids, 0);
+        EXPECT_EQ(v.nInvalid, 0);
     }
 }
 
@@ -913,10 +1005,13 @@ TEST(QualityInverted, TurnedOver2DMeshIsInverted)
 }
 
 
-TEST(QualityInverted, ConcaveQuadIsValidButShapeZero)
+TEST(QualityInverted, ConcaveQuadIsValidAndGetsTheFanShape)
 {
-    // An arrowhead quadrilateral: positive area (not inverted), but a
-    // reflex corner, where Knupp's quadrilateral shape is 0
+    // An arrowhead quadrilateral: positive area, and its centre (the
+    // centroid (5/6, 1): all fan triangles of the face are positive, so
+    // OpenFOAM's centres are exact) is inside, in front of every side face:
+    // valid for OpenFOAM.  Knupp's quadrilateral shape is 0 at the reflex
+    // corner; the cell gets the triangles fanned about its centre instead
     const Extruded arrow
     (
         {{0, 0}, {2, 1}, {0, 2}, {0.5, 1}}, {{0, 1, 2, 3}}
@@ -925,8 +1020,244 @@ TEST(QualityInverted, ConcaveQuadIsValidButShapeZero)
     MeshQuality::Values v;
     q.evaluate(arrow.points, v);
     EXPECT_EQ(v.nInverted, 0);
-    EXPECT_GT(v.measure[0], 0);
-    EXPECT_EQ(v.shape[0], 0);
+    EXPECT_EQ(v.nWrongPyramids, 0);
+    EXPECT_EQ(v.nInvalid, 0);
+    EXPECT_NEAR(v.measure[0], 1.5, tol);
+
+    // The reflex corner (0.5, 1): edges to (0, 0) and (0, 2), clockwise
+    EXPECT_EQ
+    (
+        KnuppMetrics::cornerShape2D
+        (
+            Vec3(-0.5, -1, 0), Vec3(-0.5, 1, 0), Vec3(0, 0, 1), std::acos(0.0)
+        ),
+        0
+    );
+
+    // Shoelace centroid: 2A = 0 + 4 - 1 + 0 = 3,
+    // x = (2*4 + 0.5*(-1))/(3*3) = 5/6, y = (3*4 + 3*(-1))/9 = 1
+    const Vec3 c(5.0/6, 1, 0);
+    const double xy[4][2] = {{0, 0}, {2, 1}, {0, 2}, {0.5, 1}};
+    double sumInverse = 0;
+    for (int i = 0; i < 4; ++i)
+    {
+        const Vec3 a(xy[i][0], xy[i][1], 0);
+        const Vec3 b(xy[(i + 1) % 4][0], xy[(i + 1) % 4][1], 0);
+        sumInverse += 1/KnuppMetrics::triangleShape(c, a, b, Vec3(0, 0, 1));
+    }
+    EXPECT_GT(v.shape[0], 0);
+    EXPECT_NEAR(v.shape[0], 4/sumInverse, 1e-12);
+    EXPECT_NEAR(v.sizeShape[0], v.shape[0], 1e-12);     // f_size 1
+}
+
+
+// * * * * * * * * * * * * OpenFOAM's validity criterion  * * * * * * * * * //
+
+TEST(QualityValidity, FacePyramidWrongWhileVolumeIsPositive)
+{
+    // A dart: (0, 0), (2, 1), (0, 2) and the notch point (1.6, 1), extruded
+    // to z = 1.  Area: 2A = 0 + 4 - 3.2 + 0 = 0.8, positive.  Its centroid
+    // ((2*4 + 1.6*(-3.2))/2.4, (3*4 + 3*(-3.2))/2.4) = (1.2, 1) lies in the
+    // notch (the cell spans x in [1.6, 2] at y = 1), so does OpenFOAM's
+    // cell centre (x about 1.1; its face centres weight the fan triangles
+    // by their area magnitudes): it is behind the two side faces at the
+    // notch, whose pyramids are negative.  checkMesh: a positive volume,
+    // "Error in face pyramids: 2 faces are incorrectly oriented".
+    const Extruded dart
+    (
+        {{0, 0}, {2, 1}, {0, 2}, {1.6, 1}}, {{0, 1, 2, 3}}
+    );
+
+    // As a 2D cell (in-plane face) and as a 3D hexahedron
+    const MeshQuality q2(dart.connectivity(), dart.points);
+    const MeshQuality q3(connect(8, dart.cells), dart.points);
+    EXPECT_EQ(q2.kind(0), MeshQuality::quadrilateral2D);
+    EXPECT_EQ(q3.kind(0), MeshQuality::cornerCell);
+
+    double volume;
+    const Vec3 cc = foamCellCentre(dart.points, dart.cells[0], volume);
+    EXPECT_NEAR(volume, 0.4, tol);
+    EXPECT_LT(cc.x(), 1.6);
+    EXPECT_GT(cc.x(), 0.9);
+
+    for (const MeshQuality* q : {&q2, &q3})
+    {
+        MeshQuality::Values v;
+        q->evaluate(dart.points, v);
+        EXPECT_NEAR(v.measure[0], 0.4, tol);
+        EXPECT_EQ(v.inverted[0], 0);
+        EXPECT_EQ(v.nInverted, 0);
+        EXPECT_EQ(v.wrongPyramids[0], 2);
+        EXPECT_EQ(v.nWrongPyramids, 2);
+        EXPECT_EQ(v.nWrongPyramidCells, 1);
+        EXPECT_EQ(v.invalid[0], 1);
+        EXPECT_EQ(v.nInvalid, 1);
+        EXPECT_EQ(v.shape[0], 0);
+        EXPECT_EQ(v.sizeShape[0], 0);
+        EXPECT_NEAR(v.size[0], 1, tol);          // against itself
+
+        const QualityStatistics s(v);
+        EXPECT_EQ(s.nInverted(), 0);
+        EXPECT_EQ(s.nWrongPyramids(), 2);
+        EXPECT_EQ(s.nWrongPyramidCells(), 1);
+        EXPECT_EQ(s.nInvalid(), 1);
+    }
+
+    // The same dart with a shallower notch (0.7, 1): 2A = 4 - 1.4 = 2.6,
+    // the centroid ((8 + 0.7*(-1.4))/7.8, (12 - 4.2)/7.8) = (0.9, 1) is
+    // inside, behind no face: valid
+    const Extruded shallow
+    (
+        {{0, 0}, {2, 1}, {0, 2}, {0.7, 1}}, {{0, 1, 2, 3}}
+    );
+    const MeshQuality qs(connect(8, shallow.cells), shallow.points);
+    MeshQuality::Values vs;
+    qs.evaluate(shallow.points, vs);
+    EXPECT_EQ(vs.nWrongPyramids, 0);
+    EXPECT_EQ(vs.nInvalid, 0);
+    EXPECT_GT(vs.shape[0], 0);
+}
+
+
+TEST(QualityValidity, OwnerAndNeighbourSidesAreChecked)
+{
+    // The dart of FacePyramidWrongWhileVolumeIsPositive with the triangle
+    // (0, 0), (1.6, 1), (0, 2) filling its notch: the two notch faces are
+    // internal, the dart's centre lies inside the triangle's cell.  The
+    // dart's pyramids on them are wrong, the triangle's right: 2 wrong
+    // pyramids whether the dart owns those faces (listed first) or is
+    // their neighbour (listed second).
+    const std::vector<std::pair<double, double>> xy
+        {{0, 0}, {2, 1}, {0, 2}, {1.6, 1}};
+    for (const bool dartFirst : {true, false})
+    {
+        const std::vector<std::vector<int>> polygons =
+            dartFirst
+          ? std::vector<std::vector<int>>{{0, 1, 2, 3}, {0, 3, 2}}
+          : std::vector<std::vector<int>>{{0, 3, 2}, {0, 1, 2, 3}};
+        const int dart = dartFirst ? 0 : 1;
+        const Extruded m(xy, polygons);
+        const MeshConnectivity conn = connect(8, m.cells);
+        EXPECT_EQ(conn.nInternalFaces(), 2);
+        const MeshQuality q(conn, m.points);
+        MeshQuality::Values v;
+        q.evaluate(m.points, v);
+        EXPECT_EQ(v.nInverted, 0);
+        EXPECT_EQ(v.wrongPyramids[dart], 2) << "dart first " << dartFirst;
+        EXPECT_EQ(v.wrongPyramids[1 - dart], 0) << "dart first " << dartFirst;
+        EXPECT_EQ(v.nWrongPyramids, 2);
+        EXPECT_EQ(v.nInvalid, 1);
+        EXPECT_GT(v.shape[1 - dart], 0);
+    }
+}
+
+
+TEST(QualityValidity, ValidHexahedraWithNonPositiveCornerJacobianArePositive)
+{
+    // 1. The arrowhead of ConcaveQuadIsValidAndGetsTheFanShape as a 3D
+    //    hexahedron: the corner Jacobians at the reflex corner (0.5, 1, 0)
+    //    and (0.5, 1, 1) are negative, the cell is valid.
+    {
+        const Extruded arrow
+        (
+            {{0, 0}, {2, 1}, {0, 2}, {0.5, 1}}, {{0, 1, 2, 3}}
+        );
+        const MeshQuality q(connect(8, arrow.cells), arrow.points);
+        EXPECT_EQ(q.kind(0), MeshQuality::cornerCell);
+        // The bottom reflex corner: edges to (0, 0, 0), (0, 2, 0) and up
+        EXPECT_LT
+        (
+            KnuppMetrics::tetAlpha
+            (
+                Vec3(0.5, 1, 0), Vec3(0, 0, 0), Vec3(0, 2, 0), Vec3(0.5, 1, 1)
+            )
+          * KnuppMetrics::tetAlpha
+            (
+                Vec3(0.5, 1, 0), Vec3(0, 2, 0), Vec3(0, 0, 0), Vec3(0.5, 1, 1)
+            ),
+            1e-300      // one orientation or the other: not both positive
+        );
+        MeshQuality::Values v;
+        q.evaluate(arrow.points, v);
+        EXPECT_EQ(v.nInvalid, 0);
+        EXPECT_GT(v.shape[0], 0.1);
+        EXPECT_NEAR
+        (
+            v.shape[0], decompositionShape(arrow.points, arrow.cells[0]), 1e-12
+        );
+    }
+
+    // 2. A snapped unit cube: its corner (1, 1, 1) moved onto the plane of
+    //    its three neighbours (x + y + z = 2: a flat corner, Jacobian 0) and
+    //    beyond it (a concave corner, Jacobian negative), as snapping onto
+    //    a flat or curved surface leaves cells (0.666666666667: flat up to
+    //    a rounding, det A = 1e-12, still flat).  Valid for OpenFOAM.
+    const Block cube(1);
+    int c8[8];
+    cube.corners(0, 0, 0, c8);
+    const int corner = c8[6];
+    ASSERT_NEAR((cube.points.row(corner) - Eigen::RowVector3d(1, 1, 1)).norm(), 0, tol);
+    const MeshQuality q(connect(8, cube.hexes()), cube.points);
+    for (const double t : {2.0/3, 0.666666666667, 0.6, 0.5})
+    {
+        PointArray p = cube.points;
+        p.row(corner) << t, t, t;
+        const Vec3 v6(t, t, t);
+        const double detA = KnuppMetrics::tetAlpha
+        (
+            v6,
+            p.row(c8[7]).transpose(),       // (0, 1, 1)
+            p.row(c8[5]).transpose(),       // (1, 0, 1)
+            p.row(c8[2]).transpose()        // (1, 1, 0)
+        );
+        // det of the edges (t-1)(1, 1, 1) + unit vectors: 3t - 2 (up to
+        // the orientation): 0 at t = 2/3, negative beyond
+        EXPECT_NEAR(std::abs(detA), std::abs(3*t - 2), 1e-12);
+
+        MeshQuality::Values v;
+        q.evaluate(p, v);
+        EXPECT_EQ(v.nInvalid, 0) << "t = " << t;
+        EXPECT_GT(v.measure[0], 0);
+        EXPECT_GT(v.shape[0], 0.1) << "t = " << t;
+        EXPECT_NEAR(v.shape[0], decompositionShape(p, cube.hexes()[0]), 1e-12);
+
+        // As the reference mesh: a positive shape from the start
+        const MeshQuality qr(connect(8, cube.hexes()), p);
+        qr.evaluate(p, v);
+        EXPECT_GT(v.shape[0], 0.1);
+        EXPECT_NEAR(v.sizeShape[0], v.shape[0], 1e-12);
+    }
+}
+
+
+TEST(QualityValidity, WarpedFaceIsOnePiece)
+{
+    // A valid cell whose decomposition has tetrahedra that are not
+    // positive: a unit square base at z = 0, its top points at heights
+    // 0.5, 0.25, 0.35 and -0.1 (a strongly twisted top face, one corner
+    // below the base's plane; found by a search over heights).  Volume
+    // 0.25, every face pyramid positive (the smallest 0.024): valid.  Two
+    // tetrahedra of one face are not positive, so the face counts as one
+    // piece, and the shape is positive.
+    const Block cube(1);
+    int c8[8];
+    cube.corners(0, 0, 0, c8);
+    PointArray p = cube.points;
+    p(c8[4], 2) = 0.5;              // (0, 0)
+    p(c8[5], 2) = 0.25;             // (1, 0)
+    p(c8[6], 2) = 0.35;             // (1, 1)
+    p(c8[7], 2) = -0.1;             // (0, 1)
+    const Cell hex = cube.hexes()[0];
+    const MeshQuality q(connect(8, {hex}), cube.points);
+    MeshQuality::Values v;
+    q.evaluate(p, v);
+    EXPECT_NEAR(v.measure[0], 0.25, 1e-12);
+    EXPECT_EQ(v.nInvalid, 0);
+    EXPECT_EQ(decompositionShape(p, hex), 0);   // a tetrahedron is not positive
+    const double expected = decompositionShape(p, hex, true);
+    EXPECT_GT(expected, 0);
+    EXPECT_GT(v.shape[0], 0);
+    EXPECT_NEAR(v.shape[0], expected, 1e-12);
 }
 
 
@@ -1095,8 +1426,9 @@ TEST(QualityStatistics, MergeEqualsWholeAndEmptyIsNeutral)
     {
         const double ss = u(gen), sh = u(gen);
         const bool inv = u(gen) < 0.1;
-        whole.add(ss, sh, inv);
-        (i % 3 ? a : b).add(ss, sh, inv);
+        const int wrong = u(gen) < 0.2 ? 1 + i % 3 : 0;
+        whole.add(ss, sh, inv, wrong);
+        (i % 3 ? a : b).add(ss, sh, inv, wrong);
     }
     a.merge(b);
     EXPECT_EQ(a.count(), whole.count());
@@ -1105,6 +1437,9 @@ TEST(QualityStatistics, MergeEqualsWholeAndEmptyIsNeutral)
     EXPECT_EQ(a.minSizeShape(), whole.minSizeShape());
     EXPECT_EQ(a.minShape(), whole.minShape());
     EXPECT_EQ(a.nInverted(), whole.nInverted());
+    EXPECT_EQ(a.nWrongPyramids(), whole.nWrongPyramids());
+    EXPECT_EQ(a.nWrongPyramidCells(), whole.nWrongPyramidCells());
+    EXPECT_EQ(a.nInvalid(), whole.nInvalid());
 
     const QualityStatistics empty;
     EXPECT_EQ(empty.count(), 0);

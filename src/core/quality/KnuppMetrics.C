@@ -112,6 +112,43 @@ const Eigen::Matrix3d& rbfq::KnuppMetrics::equilateralTetJacobian()
 }
 
 
+void rbfq::KnuppMetrics::tetTerms
+(
+    const Vec3& a,
+    const Vec3& b,
+    const Vec3& c,
+    const Vec3& d,
+    double& detT,
+    double& traceTT
+)
+{
+    static const Eigen::Matrix3d Winv = equilateralTetJacobian().inverse();
+    static const double detWinv = Winv.determinant();
+
+    Eigen::Matrix3d A;
+    A.col(0) = b - a;
+    A.col(1) = c - a;
+    A.col(2) = d - a;
+
+    detT = A.determinant()*detWinv;
+    traceTT = (A*Winv).squaredNorm();
+}
+
+
+double rbfq::KnuppMetrics::shapeFromTerms
+(
+    const double detT,
+    const double traceTT
+)
+{
+    if (!(detT > 0) || !(traceTT > 0))
+    {
+        return 0;
+    }
+    return clip01(3*std::cbrt(detT*detT)/traceTT);
+}
+
+
 double rbfq::KnuppMetrics::tetShape
 (
     const Vec3& a,
@@ -120,23 +157,10 @@ double rbfq::KnuppMetrics::tetShape
     const Vec3& d
 )
 {
-    static const Eigen::Matrix3d Winv = equilateralTetJacobian().inverse();
-
-    Eigen::Matrix3d A;
-    A.col(0) = b - a;
-    A.col(1) = c - a;
-    A.col(2) = d - a;
-
-    const double detA = A.determinant();
-    if (!(detA > 0))
-    {
-        return 0;
-    }
-
-    const Eigen::Matrix3d T = A*Winv;
-    const double alpha = detA*Winv.determinant();   // det T
-    const double den = T.squaredNorm();             // trace(T^T T)
-    return clip01(3*std::cbrt(alpha*alpha)/den);
+    double detT;
+    double traceTT;
+    tetTerms(a, b, c, d, detT, traceTT);
+    return shapeFromTerms(detT, traceTT);
 }
 
 

@@ -123,6 +123,24 @@ public:
             const Vec3& d
         );
 
+        //- The two terms of tetShape: det T (signed) and trace(T^T T),
+        //  T = A W^-1, A = [b-a, c-a, d-a]
+        static void tetTerms
+        (
+            const Vec3& a,
+            const Vec3& b,
+            const Vec3& c,
+            const Vec3& d,
+            double& detT,
+            double& traceTT
+        );
+
+        //- 3 detT^(2/3) / traceTT, clipped to [0, 1]; 0 unless detT > 0.
+        //  With the terms of one tetrahedron this is tetShape; with the
+        //  means of the terms of several, the shape of their union taken
+        //  as one piece (MeshQuality's face pyramids)
+        static double shapeFromTerms(const double detT, const double traceTT);
+
         //- The Jacobian W of the unit equilateral tetrahedron (0, x unit,
         //  60 degrees in the x-y plane, apex above), upper triangular
         static const Eigen::Matrix3d& equilateralTetJacobian();

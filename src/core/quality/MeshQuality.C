@@ -10,6 +10,7 @@ License
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <utility>
 
@@ -52,6 +53,20 @@ public:
 };
 
 
+//- Whether a corner is flat (or concave): its Jacobian's determinant
+//  det not above flatCornerTolerance times the product of its edge lengths
+//  (the sine of its solid angle, roughly).  Snapped corners on a plane are
+//  flat up to round-off, which may leave det a little positive: they are
+//  flat here, so that a valid cell with them gets the decomposition
+//  (MeshQuality.H), not a corner metric of 1e-10
+const double flatCornerTolerance = 1e-6;
+
+inline bool flatCorner(const double det, const double edgeProduct)
+{
+    return !(det > flatCornerTolerance*edgeProduct);
+}
+
+
 //- Row i of the points as a vector
 inline rbfq::Vec3 point(const rbfq::MeshQuality::PointsRef& p, const int i)
 {
@@ -59,6 +74,11 @@ inline rbfq::Vec3 point(const rbfq::MeshQuality::PointsRef& p, const int i)
 }
 
 } // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+constexpr double rbfq::MeshQuality::minPyramidVolume;
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -330,11 +350,12 @@ void rbfq::MeshQuality::measures
 (
     const PointsRef& points,
     std::vector<double>& m,
-    std::vector<Vec3>& faceCentres,
-    std::vector<Vec3>& faceAreas
+    Geometry& g
 ) const
 {
     const int nFaces = mesh_.nFaces();
+    std::vector<Vec3>& faceCentres = g.faceCentres;
+    std::vector<Vec3>& faceAreas = g.faceAreas;
     faceCentres.resize(nFaces);
     faceAreas.resize(nFaces);
 
@@ -387,19 +408,14 @@ void rbfq::MeshQuality::measures
         }
     }
 
+    // Cell volumes and centres, as primitiveMesh::makeCellCentresAndVols:
+    // pyramids from the average of the face centres, the centre the
+    // volume-weighted average of the pyramids' centres
     const int nCells = mesh_.nCells();
-    m.assign(nCells, 0.0);
+    g.volumes.assign(nCells, 0.0);
+    g.cellCentres.assign(nCells, Vec3::Zero());
     for (int c = 0; c < nCells; ++c)
     {
-        const int pf = mesh_.planeFace(c);
-        if (pf >= 0)
-        {
-            const Vec3 out = faceCentres[pf] - cellPointAverage(c, points);
-            const double len = out.norm();
-            m[c] = len > 0 ? faceAreas[pf].dot(out)/len : 0;
-            continue;
-        }
-
         const int nf = mesh_.cellSize(c);
         Vec3 cEst = Vec3::Zero();
         for (int i = 0; i < nf; ++i)
@@ -409,15 +425,54 @@ void rbfq::MeshQuality::measures
         cEst /= nf;
 
         double v3 = 0;
+        Vec3 sumVc = Vec3::Zero();
         for (int i = 0; i < nf; ++i)
         {
             const int e = mesh_.cellFace(c, i);
             const int f = MeshConnectivity::faceIndex(e);
             const double pyr3 = faceAreas[f].dot(faceCentres[f] - cEst);
-            v3 += MeshConnectivity::flipped(e) ? -pyr3 : pyr3;
+            const double signedPyr3 = MeshConnectivity::flipped(e) ? -pyr3 : pyr3;
+            v3 += signedPyr3;
+            sumVc += signedPyr3*(0.75*faceCentres[f] + 0.25*cEst);
         }
-        m[c] = v3/3;
+        g.cellCentres[c] = std::abs(v3) > 1e-300 ? Vec3(sumVc/v3) : cEst;
+        g.volumes[c] = v3/3;
     }
+
+    m = g.volumes;
+    for (int c = 0; c < nCells; ++c)
+    {
+        const int pf = mesh_.planeFace(c);
+        if (pf >= 0)
+        {
+            // The face's area, negative when its area vector points
+            // against the cell's outward direction (turned over)
+            const Vec3 out = faceCentres[pf] - cellPointAverage(c, points);
+            const double side = faceAreas[pf].dot(out);
+            m[c] = side > 0 ? faceAreas[pf].norm() : -faceAreas[pf].norm();
+        }
+    }
+}
+
+
+int rbfq::MeshQuality::wrongPyramids(const int c, const Geometry& g) const
+{
+    // primitiveMeshTools::facePyramidVolume: (1/3) S_f . (c_f - c_cell)
+    // for the owner, its negative for the neighbour;
+    // primitiveMesh::checkFacePyramids: wrong below minPyrVol
+    const Vec3& cc = g.cellCentres[c];
+    int n = 0;
+    for (int i = 0; i < mesh_.cellSize(c); ++i)
+    {
+        const int e = mesh_.cellFace(c, i);
+        const int f = MeshConnectivity::faceIndex(e);
+        const double v = g.faceAreas[f].dot(g.faceCentres[f] - cc)/3;
+        if ((MeshConnectivity::flipped(e) ? -v : v) < minPyramidVolume)
+        {
+            ++n;
+        }
+    }
+    return n;
 }
 
 
@@ -425,10 +480,11 @@ double rbfq::MeshQuality::shape
 (
     const int c,
     const PointsRef& points,
-    const std::vector<Vec3>& faceCentres,
+    const Geometry& g,
     std::vector<int>& fp
 ) const
 {
+    const std::vector<Vec3>& faceCentres = g.faceCentres;
     const CellKind k = kind(c);
 
     if (k == triangle2D || k == quadrilateral2D || k == polygon2D)
@@ -451,19 +507,17 @@ double rbfq::MeshQuality::shape
         if (k == quadrilateral2D)
         {
             const double beta = KnuppMetrics::regularPolygonAngle(4);
+            const Vec3 unitOut = out.normalized();
             for (int i = 0; i < n; ++i)
             {
                 const Vec3 v = point(points, p[i]);
-                h.add
-                (
-                    KnuppMetrics::cornerShape2D
-                    (
-                        point(points, p[(i + 1) % n]) - v,
-                        point(points, p[(i + n - 1) % n]) - v,
-                        out,
-                        beta
-                    )
-                );
+                const Vec3 e1 = point(points, p[(i + 1) % n]) - v;
+                const Vec3 e2 = point(points, p[(i + n - 1) % n]) - v;
+                if (flatCorner(e1.cross(e2).dot(unitOut), e1.norm()*e2.norm()))
+                {
+                    return 0;
+                }
+                h.add(KnuppMetrics::cornerShape2D(e1, e2, out, beta));
             }
             return h.value();
         }
@@ -500,49 +554,118 @@ double rbfq::MeshQuality::shape
         );
     }
 
-    HarmonicMean h;
-
     if (k == cornerCell)
     {
+        HarmonicMean h;
         for (int i = cornerStart_[c]; i < cornerStart_[c + 1]; ++i)
         {
             const Corner& t = corners_[i];
             const Vec3 v = point(points, t.v);
+            const Vec3 e1 = point(points, t.e[0]) - v;
+            const Vec3 e2 = point(points, t.e[1]) - v;
+            const Vec3 e3 = point(points, t.e[2]) - v;
+            if
+            (
+                flatCorner
+                (
+                    e1.cross(e2).dot(e3), e1.norm()*e2.norm()*e3.norm()
+                )
+            )
+            {
+                return 0;
+            }
+            h.add(KnuppMetrics::cornerShape3D(e1, e2, e3, targets_[t.target]));
+        }
+        return h.value();
+    }
+
+    return decomposedShape(c, points, g, fp);
+}
+
+
+double rbfq::MeshQuality::decomposedShape
+(
+    const int c,
+    const PointsRef& points,
+    const Geometry& g,
+    std::vector<int>& fp
+) const
+{
+    const Vec3& cc = g.cellCentres[c];
+    HarmonicMean h;
+
+    const int pf = mesh_.planeFace(c);
+    if (pf >= 0)
+    {
+        // 2D: triangles in the in-plane face fanned about the cell centre
+        // projected on it; their areas have the signs of the pyramids of
+        // the side faces
+        const int n = mesh_.faceSize(pf);
+        const int* p = mesh_.facePoints(pf);
+        const Vec3 out = g.faceCentres[pf] - cellPointAverage(c, points);
+        const Vec3& normal = g.faceAreas[pf];
+        const double len2 = normal.squaredNorm();
+        const Vec3 ccIn =
+            len2 > 0
+          ? Vec3(cc + normal*(normal.dot(g.faceCentres[pf] - cc)/len2))
+          : cc;
+        for (int i = 0; i < n; ++i)
+        {
             h.add
             (
-                KnuppMetrics::cornerShape3D
+                KnuppMetrics::triangleShape
                 (
-                    point(points, t.e[0]) - v,
-                    point(points, t.e[1]) - v,
-                    point(points, t.e[2]) - v,
-                    targets_[t.target]
+                    ccIn, point(points, p[i]), point(points, p[(i + 1) % n]),
+                    out
                 )
             );
         }
         return h.value();
     }
 
-    // Decomposed: (cell average, edge, face average) tetrahedra
-    const Vec3 cc = cellPointAverage(c, points);
+    // 3D: tetrahedra (cell centre, edge, face centre), OpenFOAM's
+    // decomposition; a face with a tetrahedron that is not positive (a
+    // warped face) is one piece, its pyramid, with the means of the terms
     for (int i = 0; i < mesh_.cellSize(c); ++i)
     {
-        orientedFace(mesh_.cellFace(c, i), fp);
+        const int e = mesh_.cellFace(c, i);
+        const Vec3& fc = g.faceCentres[MeshConnectivity::faceIndex(e)];
+        orientedFace(e, fp);
         const int n = static_cast<int>(fp.size());
-        Vec3 fc = Vec3::Zero();
+
+        bool allPositive = true;
+        double sumDet = 0;
+        double sumTrace = 0;
         for (int j = 0; j < n; ++j)
         {
-            fc += point(points, fp[j]);
-        }
-        fc /= n;
-        for (int j = 0; j < n; ++j)
-        {
-            h.add
+            double detT;
+            double traceTT;
+            KnuppMetrics::tetTerms
             (
-                KnuppMetrics::tetShape
-                (
-                    cc, point(points, fp[j]), point(points, fp[(j + 1) % n]), fc
-                )
+                cc, point(points, fp[j]), point(points, fp[(j + 1) % n]), fc,
+                detT, traceTT
             );
+            allPositive = allPositive && detT > 0;
+            sumDet += detT;
+            sumTrace += traceTT;
+        }
+        if (allPositive)
+        {
+            for (int j = 0; j < n; ++j)
+            {
+                h.add
+                (
+                    KnuppMetrics::tetShape
+                    (
+                        cc, point(points, fp[j]), point(points, fp[(j + 1) % n]),
+                        fc
+                    )
+                );
+            }
+        }
+        else
+        {
+            h.add(KnuppMetrics::shapeFromTerms(sumDet/n, sumTrace/n));
         }
     }
     return h.value();
@@ -597,9 +720,8 @@ rbfq::MeshQuality::MeshQuality
           + std::to_string(mesh_.nPoints())
         );
     }
-    std::vector<Vec3> fc;
-    std::vector<Vec3> fa;
-    measures(referencePoints, referenceMeasure_, fc, fa);
+    Geometry g;
+    measures(referencePoints, referenceMeasure_, g);
 }
 
 
@@ -622,31 +744,53 @@ void rbfq::MeshQuality::evaluate
     }
 
     const int nCells = mesh_.nCells();
-    std::vector<Vec3> fc;
-    std::vector<Vec3> fa;
-    measures(points, values.measure, fc, fa);
+    Geometry g;
+    measures(points, values.measure, g);
 
     values.size.assign(nCells, 0.0);
     values.shape.assign(nCells, 0.0);
     values.sizeShape.assign(nCells, 0.0);
     values.inverted.assign(nCells, 0);
+    values.wrongPyramids.assign(nCells, 0);
+    values.invalid.assign(nCells, 0);
     values.nInverted = 0;
+    values.nWrongPyramids = 0;
+    values.nWrongPyramidCells = 0;
+    values.nInvalid = 0;
 
     std::vector<int> work;
     for (int c = 0; c < nCells; ++c)
     {
-        if (!(values.measure[c] > 0))
+        const bool inverted = !(values.measure[c] > 0);
+        const int wrong = wrongPyramids(c, g);
+        values.inverted[c] = inverted;
+        values.wrongPyramids[c] = wrong;
+        values.invalid[c] = inverted || wrong > 0;
+        values.nInverted += inverted;
+        values.nWrongPyramids += wrong;
+        values.nWrongPyramidCells += wrong > 0;
+        values.nInvalid += values.invalid[c];
+
+        if (inverted)
         {
-            values.inverted[c] = 1;
-            ++values.nInverted;
             continue;
         }
-        const double fs =
+        values.size[c] =
             KnuppMetrics::relativeSize(values.measure[c], referenceMeasure_[c]);
-        const double fh = shape(c, points, fc, work);
-        values.size[c] = fs;
+        if (values.invalid[c])
+        {
+            continue;
+        }
+
+        // A valid cell: its kind's metric, else (a corner metric at a flat
+        // or concave corner) the decomposition
+        double fh = shape(c, points, g, work);
+        if (!(fh > 0) && kind(c) != decomposedCell)
+        {
+            fh = decomposedShape(c, points, g, work);
+        }
         values.shape[c] = fh;
-        values.sizeShape[c] = fs*fh;
+        values.sizeShape[c] = values.size[c]*fh;
     }
 }
 

@@ -10,19 +10,43 @@ Class
 Description
     Knupp's cell metrics f_size, f_shape and f_ss = f_size f_shape of every
     cell of a polyhedral mesh, against the same cell in a reference mesh
-    (METHOD.md section 5; formulas in KnuppMetrics).
+    (METHOD.md section 5; formulas in KnuppMetrics), and whether each cell
+    is valid for OpenFOAM.
 
-    Size and inversion.
-        The measure of a cell is its volume, computed as OpenFOAM computes
-        it (face centres and area vectors from triangles fanned about the
-        face's point average, face pyramids about the average of the face
-        centres), so that a cell is inverted here exactly when checkMesh
-        reports it among its "zero or negative cell volumes": measure <= 0.
-        For a 2D cell (one with an in-plane face) the measure is the signed
-        area of its in-plane face: the face's area vector projected on the
-        cell's outward direction (face centre minus the average of the
-        cell's points, which keeps its sign when the face turns over).
-        f_size = min(tau, 1/tau), tau = measure / reference measure.
+    Geometry as OpenFOAM computes it (primitiveMeshFaceCentresAndAreas,
+    primitiveMeshCellCentresAndVols): face centres and area vectors from
+    triangles fanned about the face's point average; cell volumes from
+    face pyramids about the average of the face centres; cell centres the
+    volume-weighted centres of those pyramids.
+
+    Validity: OpenFOAM's criterion.
+        A cell is invalid when checkMesh and polyMesh::checkMeshMotion
+        count it as a failure:
+        - its volume is not positive ("Zero or negative cell volume
+          detected": inverted), or
+        - one of its face pyramids is wrongly oriented ("Error in face
+          pyramids: N faces are incorrectly oriented"): the pyramid from
+          the cell centre to a face, (1/3) S_f . (c_f - c_cell) for a face
+          the cell owns (its negative for a face whose neighbour it is),
+          is below minPyramidVolume = -1e-15 (OpenFOAM's -SMALL, as
+          checkMesh and checkMeshMotion call checkFacePyramids).
+        Values::nWrongPyramids counts the wrong pyramids, one per (cell,
+        face), which is checkMesh's N (it counts a face twice when both of
+        its pyramids are wrong) in serial and in parallel alike.  On
+        meshes of hexahedra and polyhedra face pyramids turn over long
+        before volumes do (a concave corner puts the cell centre behind a
+        face).  Cell volume, face pyramids and the cell centre are always
+        those of the 3D cell, also for 2D meshes.
+
+    Size.
+        The measure of a cell is its volume (3D), or (2D, a cell with an
+        in-plane face) the signed area of its in-plane face: its area,
+        negative when its area vector points against the cell's outward
+        direction (face centre minus the average of the cell's points,
+        which keeps its sign when the face turns over).  A cell is inverted when its measure is not
+        positive; for 3D cells that is checkMesh's zero or negative
+        volume.  f_size = min(tau, 1/tau), tau = measure / reference
+        measure.
 
     Shape: which cells get which metric (decided once, from the topology).
         - 2D triangle: Knupp's triangle shape (exact, METHOD.md), oriented
@@ -48,11 +72,12 @@ Description
           but is the end of the corners' edges, so that its moves count.
         - Any other cell (polyhedra, cells with hanging points on split
           faces, whose straight corners the corner metric would call
-          degenerate): tetrahedra from the cell's point average, the face's
-          point average and each edge of each face, harmonic mean of their
-          tetrahedron shapes.  Not 1 for an ideal cell (a cube cut this way
-          gives 0.80): these values compare such cells with each other, not
-          with the ideal cells above.
+          degenerate): OpenFOAM's own decomposition, tetrahedra from the
+          cell centre, the face centre and each edge of each face (the
+          tetrahedra of one face add up to its face pyramid), harmonic
+          mean of their tetrahedron shapes.  Not 1 for an ideal cell (a
+          cube cut this way gives 0.80): these values compare such cells
+          with each other, not with the ideal cells above.
         The harmonic mean n / sum(1/f_k) is Knupp's own way of combining
         corner shapes (his quadrilateral and hexahedron metrics are exactly
         that); it is 0 as soon as one corner or piece is degenerate or
@@ -62,17 +87,34 @@ Description
         all corners are alike (parallelograms, parallelepipeds), and
         Verdict's value is never the larger (tests/integration/qualityVtk).
 
-    A degenerate or inverted cell (measure <= 0) gets f_size = f_shape =
-    f_ss = 0.  A cell may also have f_shape = 0 with a positive measure: it
-    is then valid for OpenFOAM but folded (a concave corner, a tangled
-    piece); it is counted among the inverted cells only if its measure is
-    not positive.
+    A valid cell never gets f_shape = 0.
+        A cell can be valid for OpenFOAM while a corner metric is 0: a
+        snapped hexahedron with a flat or concave corner (non-positive
+        corner Jacobian), an arrowhead quadrilateral.  A corner counts as
+        flat when det A <= 1e-6 |e1| |e2| |e3| (2D: |e1 x e2| <= 1e-6 |e1|
+        |e2|), so that corners flat up to round-off (snapped onto a plane)
+        are flat, whatever the sign of their rounding.  Such a cell gets
+        instead the shape of the decomposition above (2D: triangles fanned
+        about the cell centre projected on the in-plane face), each face
+        whose tetrahedra are not all positive (a warped face) taken as one
+        piece, its face pyramid, with the mean det T and the mean
+        trace(T^T T) of its tetrahedra in Knupp's formula
+        (KnuppMetrics::shapeFromTerms).  Every piece is then positive when
+        the cell is valid: the triangles' areas have the signs of the side
+        faces' pyramids, a face pyramid is positive by validity (unless it
+        is flat to round-off, between -1e-15 and 0).  The switch is not
+        continuous: a corner about to flatten (det A just above the
+        tolerance) gives a small value, a flat one the decomposition's.  It is the valid reference cells that
+        matter most: with f_shape = 0 there, a cell could never be judged.
+
+    An invalid cell gets f_shape = f_ss = 0; f_size is that of its measure
+    (0 for an inverted cell, which gets 0 throughout).
 
 Usage
     \verbatim
     rbfq::MeshQuality q(connectivity, referencePoints);
     rbfq::MeshQuality::Values v;
-    q.evaluate(points, v);                 // v.sizeShape[c], v.nInverted
+    q.evaluate(points, v);                 // v.sizeShape[c], v.nInvalid
     \endverbatim
 
 SourceFiles
@@ -127,9 +169,29 @@ public:
         //- 1 for a cell whose measure is not positive
         std::vector<char> inverted;
 
+        //- Number of wrongly oriented face pyramids of each cell
+        std::vector<int> wrongPyramids;
+
+        //- 1 for a cell invalid for OpenFOAM: inverted, or a wrongly
+        //  oriented face pyramid
+        std::vector<char> invalid;
+
         //- Number of inverted cells
         int nInverted = 0;
+
+        //- Number of wrongly oriented face pyramids (checkMesh's count)
+        int nWrongPyramids = 0;
+
+        //- Number of cells with a wrongly oriented face pyramid
+        int nWrongPyramidCells = 0;
+
+        //- Number of invalid cells
+        int nInvalid = 0;
     };
+
+    //- Face pyramids below this volume are wrongly oriented (OpenFOAM's
+    //  -SMALL, as checkMesh and polyMesh::checkMeshMotion use it)
+    static constexpr double minPyramidVolume = -1e-15;
 
 
 private:
@@ -145,6 +207,22 @@ private:
 
         //- Index of the ideal corner in targets_ (-1 for a tetrahedron)
         int target;
+    };
+
+    //- OpenFOAM's geometry of a mesh (of the 3D cells, also in 2D)
+    struct Geometry
+    {
+        //- Face centres
+        std::vector<Vec3> faceCentres;
+
+        //- Face area vectors
+        std::vector<Vec3> faceAreas;
+
+        //- Cell volumes
+        std::vector<double> volumes;
+
+        //- Cell centres
+        std::vector<Vec3> cellCentres;
     };
 
 
@@ -192,21 +270,33 @@ private:
         //- Points of face (encoded as in cellFace) in outward order
         void orientedFace(const int encoded, std::vector<int>& pts) const;
 
-        //- Measures of all cells; face centres and areas as work space
+        //- OpenFOAM's geometry and the measures of all cells
         void measures
         (
             const PointsRef& points,
             std::vector<double>& m,
-            std::vector<Vec3>& faceCentres,
-            std::vector<Vec3>& faceAreas
+            Geometry& g
         ) const;
 
-        //- Shape of cell c
+        //- Number of wrongly oriented face pyramids of cell c
+        int wrongPyramids(const int c, const Geometry& g) const;
+
+        //- Shape of cell c by its kind's metric
         double shape
         (
             const int c,
             const PointsRef& points,
-            const std::vector<Vec3>& faceCentres,
+            const Geometry& g,
+            std::vector<int>& work
+        ) const;
+
+        //- Shape of cell c by the decomposition about its centre, warped
+        //  faces as one piece (2D: triangles about the projected centre)
+        double decomposedShape
+        (
+            const int c,
+            const PointsRef& points,
+            const Geometry& g,
             std::vector<int>& work
         ) const;
 

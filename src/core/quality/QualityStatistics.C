@@ -19,7 +19,10 @@ rbfq::QualityStatistics::QualityStatistics()
     sumSquares_(0),
     minSizeShape_(1),
     minShape_(1),
-    nInverted_(0)
+    nInverted_(0),
+    nWrongPyramids_(0),
+    nWrongPyramidCells_(0),
+    nInvalid_(0)
 {}
 
 
@@ -30,7 +33,10 @@ rbfq::QualityStatistics::QualityStatistics
     const double sumSquares,
     const double minSizeShape,
     const double minShape,
-    const long nInverted
+    const long nInverted,
+    const long nWrongPyramids,
+    const long nWrongPyramidCells,
+    const long nInvalid
 )
 :
     count_(count),
@@ -38,7 +44,10 @@ rbfq::QualityStatistics::QualityStatistics
     sumSquares_(sumSquares),
     minSizeShape_(minSizeShape),
     minShape_(minShape),
-    nInverted_(nInverted)
+    nInverted_(nInverted),
+    nWrongPyramids_(nWrongPyramids),
+    nWrongPyramidCells_(nWrongPyramidCells),
+    nInvalid_(nInvalid)
 {}
 
 
@@ -55,11 +64,18 @@ rbfq::QualityStatistics::QualityStatistics
     {
         throw InputError("mask", "expected one entry per cell");
     }
+    const bool pyramids = values.wrongPyramids.size() == n;
     for (std::size_t c = 0; c < n; ++c)
     {
         if (!mask || (*mask)[c])
         {
-            add(values.sizeShape[c], values.shape[c], values.inverted[c] != 0);
+            add
+            (
+                values.sizeShape[c],
+                values.shape[c],
+                values.inverted[c] != 0,
+                pyramids ? values.wrongPyramids[c] : 0
+            );
         }
     }
 }
@@ -71,7 +87,8 @@ void rbfq::QualityStatistics::add
 (
     const double sizeShape,
     const double shape,
-    const bool inverted
+    const bool inverted,
+    const int wrongPyramids
 )
 {
     ++count_;
@@ -82,6 +99,15 @@ void rbfq::QualityStatistics::add
     if (inverted)
     {
         ++nInverted_;
+    }
+    nWrongPyramids_ += wrongPyramids;
+    if (wrongPyramids > 0)
+    {
+        ++nWrongPyramidCells_;
+    }
+    if (inverted || wrongPyramids > 0)
+    {
+        ++nInvalid_;
     }
 }
 
@@ -94,6 +120,9 @@ void rbfq::QualityStatistics::merge(const QualityStatistics& other)
     minSizeShape_ = std::min(minSizeShape_, other.minSizeShape_);
     minShape_ = std::min(minShape_, other.minShape_);
     nInverted_ += other.nInverted_;
+    nWrongPyramids_ += other.nWrongPyramids_;
+    nWrongPyramidCells_ += other.nWrongPyramidCells_;
+    nInvalid_ += other.nInvalid_;
 }
 
 

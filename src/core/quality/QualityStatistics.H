@@ -10,8 +10,10 @@ Class
 Description
     Mesh-level statistics of the cell metrics (METHOD.md section 5): the
     number of cells, mean, standard deviation and minimum of f_ss, minimum
-    of f_shape and the number of inverted cells, over all cells or over a
-    subset.
+    of f_shape, the number of inverted cells (measure not positive), of
+    wrongly oriented face pyramids, of cells with one, and of invalid cells
+    (either; OpenFOAM's criterion, see MeshQuality), over all cells or over
+    a subset.
 
     Kept as sums (count, sum, sum of squares) and minima, so that the
     statistics of the parts of a decomposed mesh combine exactly: merge()
@@ -26,7 +28,7 @@ Usage
     \verbatim
     rbfq::QualityStatistics all(values);           // every cell
     rbfq::QualityStatistics near(values, &mask);   // cells with mask[c] != 0
-    all.mean(); all.standardDeviation(); all.minSizeShape(); all.nInverted();
+    all.mean(); all.standardDeviation(); all.minSizeShape(); all.nInvalid();
     \endverbatim
 
 SourceFiles
@@ -66,6 +68,15 @@ class QualityStatistics
         //- Number of inverted cells
         long nInverted_;
 
+        //- Number of wrongly oriented face pyramids
+        long nWrongPyramids_;
+
+        //- Number of cells with a wrongly oriented face pyramid
+        long nWrongPyramidCells_;
+
+        //- Number of invalid cells (inverted or a wrong face pyramid)
+        long nInvalid_;
+
 
 public:
 
@@ -82,7 +93,10 @@ public:
             const double sumSquares,
             const double minSizeShape,
             const double minShape,
-            const long nInverted
+            const long nInverted,
+            const long nWrongPyramids,
+            const long nWrongPyramidCells,
+            const long nInvalid
         );
 
         //- Of all cells, or of the cells c with (*mask)[c] != 0.
@@ -96,8 +110,15 @@ public:
 
     // Member Functions
 
-        //- Add one cell
-        void add(const double sizeShape, const double shape, const bool inverted);
+        //- Add one cell: its f_ss, f_shape, whether inverted, and its
+        //  number of wrongly oriented face pyramids
+        void add
+        (
+            const double sizeShape,
+            const double shape,
+            const bool inverted,
+            const int wrongPyramids = 0
+        );
 
         //- Add the cells of other statistics
         void merge(const QualityStatistics& other);
@@ -123,8 +144,17 @@ public:
         //- Minimum f_shape (1 when empty)
         double minShape() const { return minShape_; }
 
-        //- Number of inverted cells
+        //- Number of inverted cells (measure not positive)
         long nInverted() const { return nInverted_; }
+
+        //- Number of wrongly oriented face pyramids
+        long nWrongPyramids() const { return nWrongPyramids_; }
+
+        //- Number of cells with a wrongly oriented face pyramid
+        long nWrongPyramidCells() const { return nWrongPyramidCells_; }
+
+        //- Number of invalid cells (inverted or a wrong face pyramid)
+        long nInvalid() const { return nInvalid_; }
 };
 
 } // End namespace rbfq

@@ -261,6 +261,9 @@ Foam::functionObjects::meshQualityMetrics::statistics
     scalar minSizeShape = local.minSizeShape();
     scalar minShape = local.minShape();
     label nInverted = static_cast<label>(local.nInverted());
+    label nWrongPyramids = static_cast<label>(local.nWrongPyramids());
+    label nWrongPyramidCells = static_cast<label>(local.nWrongPyramidCells());
+    label nInvalid = static_cast<label>(local.nInvalid());
 
     reduce(count, sumOp<label>());
     reduce(sum, sumOp<scalar>());
@@ -268,10 +271,14 @@ Foam::functionObjects::meshQualityMetrics::statistics
     reduce(minSizeShape, minOp<scalar>());
     reduce(minShape, minOp<scalar>());
     reduce(nInverted, sumOp<label>());
+    reduce(nWrongPyramids, sumOp<label>());
+    reduce(nWrongPyramidCells, sumOp<label>());
+    reduce(nInvalid, sumOp<label>());
 
     return rbfq::QualityStatistics
     (
-        count, sum, sumSquares, minSizeShape, minShape, nInverted
+        count, sum, sumSquares, minSizeShape, minShape, nInverted,
+        nWrongPyramids, nWrongPyramidCells, nInvalid
     );
 }
 
@@ -322,15 +329,32 @@ void Foam::functionObjects::meshQualityMetrics::writeFileHeader(Ostream& os)
           + " of the patches " + which.str()
         );
     }
+    writeHeader
+    (
+        os,
+        "cells: number of cells; inverted: cells of non-positive volume"
+        " (2D: in-plane area); wrongPyramids: wrongly oriented face"
+        " pyramids (checkMesh's 'faces incorrectly oriented');"
+        " wrongPyramidCells: cells with one; invalid: cells inverted or with"
+        " a wrong face pyramid (OpenFOAM's criterion: stopAtInverted and the"
+        " critical angle use it); invalid cells have f_ss = 0"
+    );
     writeCommented(os, "Time");
     if (hasAngle())
     {
         writeTabbed(os, "angle");
     }
+    // The first columns as before; the validity counts appended after
+    // them (and after the near-wall columns), so that readers of the
+    // columns by position still find theirs
     const wordList cols
     ({
         "cells", "mean(fSizeShape)", "stdDev(fSizeShape)",
         "min(fSizeShape)", "min(fShape)", "inverted"
+    });
+    const wordList validityCols
+    ({
+        "wrongPyramids", "wrongPyramidCells", "invalid"
     });
     for (const word& c : cols)
     {
@@ -339,6 +363,17 @@ void Foam::functionObjects::meshQualityMetrics::writeFileHeader(Ostream& os)
     if (!nearWall_.empty())
     {
         for (const word& c : cols)
+        {
+            writeTabbed(os, "near:" + c);
+        }
+    }
+    for (const word& c : validityCols)
+    {
+        writeTabbed(os, c);
+    }
+    if (!nearWall_.empty())
+    {
+        for (const word& c : validityCols)
         {
             writeTabbed(os, "near:" + c);
         }
@@ -379,10 +414,21 @@ void Foam::functionObjects::meshQualityMetrics::executeNow()
                 << tab << s.minShape()
                 << tab << label(s.nInverted());
         };
+        const auto validity = [&os](const rbfq::QualityStatistics& s)
+        {
+            os  << tab << label(s.nWrongPyramids())
+                << tab << label(s.nWrongPyramidCells())
+                << tab << label(s.nInvalid());
+        };
         row(all);
         if (!nearWall_.empty())
         {
             row(near);
+        }
+        validity(all);
+        if (!nearWall_.empty())
+        {
+            validity(near);
         }
         os  << endl;
     }
@@ -397,7 +443,9 @@ void Foam::functionObjects::meshQualityMetrics::executeNow()
         << " stdDev(f_ss) " << all.standardDeviation()
         << " min(f_ss) " << all.minSizeShape()
         << " min(f_shape) " << all.minShape()
-        << " inverted " << all.nInverted() << nl;
+        << " inverted " << all.nInverted()
+        << " wrongPyramids " << all.nWrongPyramids()
+        << " invalid " << all.nInvalid() << nl;
     if (!nearWall_.empty())
     {
         Log << "    near walls: cells " << near.count()
@@ -405,7 +453,9 @@ void Foam::functionObjects::meshQualityMetrics::executeNow()
             << " stdDev(f_ss) " << near.standardDeviation()
             << " min(f_ss) " << near.minSizeShape()
             << " min(f_shape) " << near.minShape()
-            << " inverted " << near.nInverted() << nl;
+            << " inverted " << near.nInverted()
+            << " wrongPyramids " << near.nWrongPyramids()
+            << " invalid " << near.nInvalid() << nl;
     }
     Log << endl;
 
@@ -420,7 +470,7 @@ void Foam::functionObjects::meshQualityMetrics::checkInverted
 {
     const scalar t = time_.value();
 
-    if (all.nInverted() == 0)
+    if (all.nInvalid() == 0)
     {
         haveValid_ = true;
         lastValidTime_ = t;
@@ -432,13 +482,19 @@ void Foam::functionObjects::meshQualityMetrics::checkInverted
     }
     invertedReported_ = true;
 
+    // "Inverted" in the messages (and in stopAtInverted) is OpenFOAM's
+    // criterion: a non-positive volume or a wrongly oriented face pyramid
     Info<< nl << type() << ' ' << name() << ": FIRST INVERTED CELLS: "
-        << all.nInverted() << " at time " << time_.timeName();
+        << all.nInvalid() << " at time " << time_.timeName();
     if (hasAngle())
     {
         Info<< " (angle " << angle(t) << " deg)";
     }
-    Info<< nl;
+    Info<< nl
+        << "    invalid for OpenFOAM: " << all.nInverted()
+        << " cells of non-positive volume, " << all.nWrongPyramidCells()
+        << " cells with " << all.nWrongPyramids()
+        << " wrongly oriented face pyramids" << nl;
     if (haveValid_)
     {
         Info<< "    last time without inverted cells: " << lastValidTime_;

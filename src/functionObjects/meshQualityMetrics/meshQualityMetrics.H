@@ -15,7 +15,7 @@ Description
     Knupp's mesh quality metrics of every cell against the same cell in a
     reference mesh (METHOD.md section 5): relative size f_size, shape
     f_shape and size-shape f_ss = f_size f_shape, all in [0, 1] and 0 for a
-    degenerate or inverted cell, with their statistics per time step.  For
+    degenerate or invalid cell, with their statistics per time step.  For
     moving meshes: any dynamic-mesh solver (moveDynamicMesh, pimpleFoam,
     ...), or afterwards with -postProcess / postProcess.
 
@@ -31,39 +31,58 @@ Description
     their in-plane faces: per cell, its largest face on an empty or wedge
     patch; f_size then compares in-plane areas.
 
-    Inverted cells are those whose volume (2D: signed in-plane area) is not
-    positive, computed as OpenFOAM computes cell volumes: the count is the
-    one checkMesh gives for "zero or negative cell volume"
-    (tests/integration/qualityInverted.sh checks that).
+    Validity is OpenFOAM's: a cell is invalid ("inverted" in the messages
+    and in stopAtInverted) when checkMesh and polyMesh::checkMeshMotion
+    count it as a failure: its volume (2D: signed in-plane area) is not
+    positive, or one of its face pyramids (cell centre to face) is
+    wrongly oriented, below OpenFOAM's minPyrVol -SMALL.  Volumes, face
+    and cell centres are computed as OpenFOAM computes them
+    (rbfq::MeshQuality), so that the counts are checkMesh's: "Zero or
+    negative cell volume detected for N cells" and "Error in face
+    pyramids: N faces are incorrectly oriented" (the latter counts wrong
+    pyramids, a face twice when both of its pyramids are wrong, in serial
+    and in parallel alike); tests/integration/qualityInverted.sh and
+    qualityFacePyramids.sh check that.  On hexahedral and polyhedral
+    meshes the face pyramids turn over long before the volumes do.  An
+    invalid cell gets f_shape = f_ss = 0; a valid cell never gets f_shape
+    = 0 (see rbfq::MeshQuality: a valid cell whose corner metric is 0 is
+    measured through its tetrahedral decomposition).
 
     Every execution (executeControl) appends a row to
     postProcessing/\<name\>/\<startTime\>/meshQualityMetrics.dat:
         time, [angle,] cells, mean, standard deviation and minimum of f_ss,
-        minimum of f_shape, number of inverted cells,
-    and, with \c patches and \c distance, the same six for the cells whose
+        minimum of f_shape, inverted (cells of non-positive volume),
+    then, with \c patches and \c distance, the same six for the cells whose
     centre is within \c distance of those patches (measured once, on the
-    mesh at construction, with OpenFOAM's patchWave).  A row is also
-    written for the start time when a run starts.  The standard deviation
-    is the population one.
+    mesh at construction, with OpenFOAM's patchWave), then
+        wrongPyramids (wrongly oriented face pyramids), wrongPyramidCells
+        (cells with one), invalid (cells invalid for OpenFOAM: either),
+    and, with \c patches, the same three near the patches.  (The validity
+    counts come last so that readers of the earlier columns by position
+    keep their columns.)  The header's comment lines say what each column
+    is.  A row is also written for the start time when a run starts.  The
+    standard deviation is the population one.
 
     At the times the solver writes (and at every time in -postProcess mode)
     the cell fields fSize, fShape and fSizeShape are written, for ParaView.
 
-    The first time inverted cells appear, a message gives that time and
-    the last one without inverted cells, with their motion angles when
-    \c angle or \c omega is given: the last of these is the critical
-    angle (METHOD.md: the last angle before the first inverted cell, so
-    run the motion in small steps, e.g. one degree per time step).
+    The first time invalid cells appear, a message gives that time, the
+    counts of both kinds and the last time without invalid cells, with
+    their motion angles when \c angle or \c omega is given: the last of
+    these is the critical angle (METHOD.md: the last angle before the first
+    invalid mesh, so run the motion in small steps, e.g. one degree per
+    time step).
 
-    stopAtInverted: at the first execution with inverted cells the run is
-    ended there, cleanly (exit status 0): the end time is set to the
-    current time, so the solver's loop stops at once.  Nothing is written
-    for the inverted mesh by this function object or by the stop (no
-    writeNow, no extra step, no fields): a time directory of the inverted
-    mesh exists only if that time was one of the solver's regular write
-    times, because solvers write before function objects execute (no
-    function object can prevent that).  The last valid state is the last
-    regular write before it.  Ignored in -postProcess mode.
+    stopAtInverted: at the first execution with invalid cells (a non-
+    positive volume or a wrong face pyramid) the run is ended there,
+    cleanly (exit status 0): the end time is set to the current time, so
+    the solver's loop stops at once.  Nothing is written for the invalid
+    mesh by this function object or by the stop (no writeNow, no extra
+    step, no fields): a time directory of the invalid mesh exists only if
+    that time was one of the solver's regular write times, because solvers
+    write before function objects execute (no function object can prevent
+    that).  The last valid state is the last regular write before it.
+    Ignored in -postProcess mode.
 
 Usage
     In system/controlDict:
@@ -99,7 +118,7 @@ Usage
         writeFields    | write fSize, fShape, fSizeShape         | bool | no   | true
         patches        | patches for near-wall statistics       | wordRes | no |
         distance       | near-wall distance (with patches)      | scalar | with patches |
-        stopAtInverted | end the run at the first inverted cell | bool | no   | false
+        stopAtInverted | end the run at the first invalid cell (non-positive volume or wrong face pyramid) | bool | no | false
         angle          | motion angle [deg], Function1 of time  | Function1 | no |
         omega          | angular velocity [rad/s], Function1 of time, integrated from 0 as solidBody rotatingMotion does | Function1 | no |
         writeToFile    | write the table                        | bool | no   | true
@@ -177,7 +196,7 @@ private:
         //- Write the cell fields
         bool writeFields_;
 
-        //- End the run at the first inverted cell
+        //- End the run at the first invalid cell
         bool stopAtInverted_;
 
         //- Patches for the near-wall statistics (empty: none)
@@ -204,13 +223,13 @@ private:
         //- Time index of the last evaluation (-1: none)
         label evaluatedIndex_;
 
-        //- Whether a time without inverted cells was seen
+        //- Whether a time without invalid cells was seen
         bool haveValid_;
 
-        //- Last time without inverted cells
+        //- Last time without invalid cells
         scalar lastValidTime_;
 
-        //- Whether inverted cells were reported already
+        //- Whether invalid cells were reported already
         bool invertedReported_;
 
 
@@ -246,7 +265,7 @@ private:
         //- Evaluate, append a table row, log, handle inversion
         void executeNow();
 
-        //- Report and, if asked, stop at inverted cells
+        //- Report and, if asked, stop at the first invalid cells
         void checkInverted(const rbfq::QualityStatistics& all);
 
         //- No copy construct

@@ -268,8 +268,11 @@ def read_quality_table(path):
             continue
         v = line.split()
         col = {name: v[i] for i, name in enumerate(header) if i < len(v)}
+        # "inverted" here: invalid for OpenFOAM (a non-positive volume or a
+        # wrong face pyramid), the table's "invalid" column; tables from
+        # before it have only "inverted" (non-positive volumes)
         row = {"angle": float(col.get("angle", col["Time"])),
-               "inverted": int(float(col["inverted"]))}
+               "inverted": int(float(col.get("invalid", col["inverted"])))}
         for prefix in ("", "near:"):
             if prefix + "mean(fSizeShape)" in col:
                 row[prefix + "mean"] = float(col[prefix + "mean(fSizeShape)"])
