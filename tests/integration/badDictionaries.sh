@@ -124,5 +124,20 @@ badCase motionlessCondition "condition in pointDisplacement is 'zeroGradient'" \
     "movingPatches|-set|(leaf)"
 cp pointDisplacement.good 0/pointDisplacement
 
+badCase unknownHybridBlend "Unknown hybridBlend 'gapaware'" \
+    "hybridBlend|-add|gapaware"
+grep "Valid choices for hybridBlend" log.bad.unknownHybridBlend | grep -qw gapAware \
+    && grep "Valid choices for hybridBlend" log.bad.unknownHybridBlend | grep -qw thesis \
+    && pass "unknownHybridBlend lists gapAware and thesis" \
+    || fail "unknownHybridBlend: gapAware and thesis not listed"
+
+badCase unknownMethodChoices "Unknown method 'rigidMotion'" \
+    "method|-set|rigidMotion"
+methods="$(grep "Valid choices for method" log.bad.unknownMethodChoices)"
+grep -qw rbf <<< "$methods" && grep -qw hybrid <<< "$methods" \
+    && grep -qw rigidMotionRbf <<< "$methods" \
+    && pass "unknownMethodChoices lists rbf, hybrid and rigidMotionRbf" \
+    || fail "unknownMethodChoices: rbf, hybrid, rigidMotionRbf not all listed"
+
 cp dynamicMeshDict.good constant/dynamicMeshDict
 finish
