@@ -292,9 +292,10 @@ void Foam::rbfQuaternionMotionSolver::solve()
                     << " negative face areas or face pyramids, or faces more"
                     << " than 90 degrees non-orthogonal)." << nl
                     << "The mesh has not been moved.  This boundary motion is"
-                    << " beyond what these settings can follow: try a larger"
-                    << " supportRadius, a smoother kernel (e.g. WendlandC2),"
-                    << " or method hybrid." << nl
+                    << " beyond what these settings can follow: try method"
+                    << " rigidMotionRbf (large rotations, several bodies), a"
+                    << " larger supportRadius or a smoother kernel (e.g."
+                    << " WendlandC2)." << nl
                     << "(checkMotion stop; 'warn' reports and goes on.)" << nl
                     << exit(FatalError);
             }

@@ -244,12 +244,11 @@ void Foam::rbfQuaternionMotionSolver::setUp()
     const rbfq::PointArray freeArray(rbfqConvert::toArray(unique));
 
     // The body of every centre, for the hybrid's gap-aware blend: each
-    // moving patch is one body, the static patches together another
+    // moving patch is one body, the static patches -1 (fixed walls)
     std::vector<int> bodies(centreSources_.size());
     for (std::size_t k = 0; k < centreSources_.size(); ++k)
     {
-        const int m = centreSources_[k].moving;
-        bodies[k] = m >= 0 ? m : int(movingPatchIDs_.size());
+        bodies[k] = centreSources_[k].moving;
     }
 
     try

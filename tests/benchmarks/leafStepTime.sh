@@ -1,7 +1,8 @@
 #!/bin/bash
 #------------------------------------------------------------------------------
 # Benchmark: time per step of the rbfQuaternion solver on the sycamore leaf,
-# for several mesh sizes, rbf against hybrid, serial against 2 processors.
+# for several mesh sizes, rbf against hybrid and rigidMotionRbf, serial
+# against 2 processors.
 # All runs are made side by side in one invocation, so the ratios compare
 # like with like on a shared machine (absolute times are noisy).
 #
@@ -59,8 +60,10 @@ PYEOF
     do
         run "rbf_$s" "$s" rbf
         run "hybrid_$s" "$s" hybrid
+        run "rigidMotionRbf_$s" "$s" rigidMotionRbf
     done
     mid="${scales[$(( ${#scales[@]} / 2 ))]}"
     run "hybrid_par_$mid" "$mid" hybrid -parallel
+    run "rigidMotionRbf_par_$mid" "$mid" rigidMotionRbf -parallel
 } | tee "$table"
 echo "written: $table"

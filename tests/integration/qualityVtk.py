@@ -172,8 +172,11 @@ def main():
         ours = core_shapes(cli, kind, cells)
         theirs = vtk_shapes(ctype, cells)
         bad = sum(1 for a, b in zip(ours, theirs) if b > a + TOL)
-        zero = sum(1 for a, b in zip(ours, theirs) if (a == 0) != (b == 0))
-        print("  %-34s %5d cells, vtk > core: %d, zero in one only: %d"
+        # VTK's minimum over the corners is 0 for a cell with a flat or
+        # concave corner; ours is then the tetrahedral decomposition's,
+        # positive while the cell is valid: zero in ours implies zero in VTK
+        zero = sum(1 for a, b in zip(ours, theirs) if a == 0 and b != 0)
+        print("  %-34s %5d cells, vtk > core: %d, zero in core only: %d"
               % (name + " (vtk min <= core)", len(ours), bad, zero))
         if bad or zero:
             failures.append(name)

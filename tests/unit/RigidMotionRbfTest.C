@@ -43,7 +43,7 @@ void twoBodies
 {
     const int nb = 24, no = 64;
     centres.resize(2*nb + no, 3);
-    body.assign(centres.rows(), 2);
+    body.assign(centres.rows(), -1);
     for (int i = 0; i < nb; ++i)
     {
         const double t = 2*M_PI*i/nb;
@@ -72,7 +72,7 @@ rbfq::MeshMotion::Settings settings2D(const std::string& method)
 }
 
 // Displacements and motions of the centres: body 0 and 1 move by m0 and
-// m1, the rest (body 2) is fixed
+// m1, the rest (body -1) is fixed
 void centreMotions
 (
     const rbfq::PointArray& centres,
@@ -87,7 +87,7 @@ void centreMotions
     motions.assign(centres.rows(), rbfq::RigidMotion::identity());
     for (int i = 0; i < centres.rows(); ++i)
     {
-        if (body[i] < 2)
+        if (body[i] >= 0)
         {
             motions[i] = body[i] == 0 ? m0 : m1;
         }

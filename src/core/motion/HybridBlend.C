@@ -75,7 +75,7 @@ rbfq::HybridBlend::HybridBlend
     {
         members[bodies[j]].push_back(j);
     }
-    if (members.size() < 2 || points_.rows() == 0)
+    if (points_.rows() == 0)
     {
         return;
     }
@@ -96,6 +96,14 @@ rbfq::HybridBlend::HybridBlend
     {
         const Vec3 x(points_.row(i).transpose());
         const int own = bodies[closest_[i]];
+        if (own < 0)
+        {
+            // A fixed wall: its motion is zero, which the RBF matches
+            // there already; pulling towards it only squeezes the cells
+            // between it and a moving body
+            gap_[i] = 0;
+            continue;
+        }
         double d2 = std::numeric_limits<double>::max();
         for (std::size_t b = 0; b < trees.size(); ++b)
         {

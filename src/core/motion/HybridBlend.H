@@ -42,8 +42,13 @@ Description
     closest body switches, so w is 0 on both sides of every switch and the
     displacement is the (continuous) RBF there; g has a zero slope at both
     ends, so the blend is C1 across the switch and keeps w(d) at the walls.
-    Bodies: each moving patch is one, the static patches together another
-    (the caller's labels); with a single body g = 1.
+    Bodies: the caller's labels, one per boundary point; a negative label
+    is a fixed wall.  Points whose closest boundary point is on a fixed
+    wall get g = 0, the RBF alone: the wall's motion is zero, which the RBF
+    matches there already, and pulling the cells towards it would only
+    squeeze them between the wall and a moving body (on a wing one chord
+    from a channel's walls that halved the critical angle).  With a single
+    moving body and no fixed wall g = 1.
 
 Usage
     \verbatim
@@ -110,8 +115,8 @@ public:
         );
 
         //- The gap-aware blend: bodies holds the body of every boundary
-        //  point (any integers; one label per boundary point, else
-        //  InputError)
+        //  point (one label per boundary point, else InputError; negative:
+        //  a fixed wall)
         HybridBlend
         (
             const PointArray& boundaryPoints,
