@@ -23,3 +23,17 @@ def max_difference(a, b):
 def max_norm(a):
     """Largest distance of a point from the origin."""
     return max(math.sqrt(sum(c*c for c in x)) for x in a)
+
+
+def patch_points(case, name):
+    """Sorted indices of the points of patch name (case/constant/polyMesh)."""
+    mesh = case + '/constant/polyMesh/'
+    b = open(mesh + 'boundary').read()
+    m = re.search(r'\b' + re.escape(name) + r'\s*\{([^}]*)\}', b)
+    assert m, 'no patch ' + name
+    n = int(re.search(r'nFaces\s+(\d+)', m.group(1)).group(1))
+    s = int(re.search(r'startFace\s+(\d+)', m.group(1)).group(1))
+    f = open(mesh + 'faces').read()
+    f = f[re.search(r'\n(\d+)\s*\n\(', f).end():]
+    faces = re.findall(r'\d+\(([\d ]+)\)', f)
+    return sorted({int(i) for face in faces[s:s + n] for i in face.split()})

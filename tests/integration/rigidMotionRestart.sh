@@ -127,21 +127,9 @@ PYTHONPATH="$RBFQ_TOP/tests/integration" /usr/bin/python3 - \
     && pass "restart equals uninterrupted; leaf turned +$T, interior past 180; no state differs" \
     || fail "point checks"
 import math, re, sys
-from foamPoints import read_points, max_difference
+from foamPoints import read_points, max_difference, patch_points
 full, split, noState, T = sys.argv[1:]
 T = int(T)
-
-def patch_points(case, name):
-    """Indices of the points of patch name (constant/polyMesh)."""
-    mesh = case + '/constant/polyMesh/'
-    b = open(mesh + 'boundary').read()
-    m = re.search(name + r'\s*\{([^}]*)\}', b)
-    n = int(re.search(r'nFaces\s+(\d+)', m.group(1)).group(1))
-    s = int(re.search(r'startFace\s+(\d+)', m.group(1)).group(1))
-    f = open(mesh + 'faces').read()
-    f = f[re.search(r'\n(\d+)\s*\n\(', f).end():]
-    faces = re.findall(r'\d+\(([\d ]+)\)', f)
-    return sorted({int(i) for face in faces[s:s + n] for i in face.split()})
 
 x0 = read_points(full + '/constant/polyMesh/points')
 xf = read_points('%s/%d/polyMesh/points' % (full, T))
