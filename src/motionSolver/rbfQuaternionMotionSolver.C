@@ -152,6 +152,18 @@ void Foam::rbfQuaternionMotionSolver::solve()
                 pieces, pieceToMerged_[m], surfaces_[m].size()
             );
         }
+        if (!surfaceDisp[m].allFinite())
+        {
+            FatalErrorInFunction
+                << "rbfQuaternion: at time " << mesh().time().timeName()
+                << " the displacement of moving patch '"
+                << pbm[movingPatchIDs_[m]].name() << "' is not finite (NaN"
+                << " or infinite values"
+                << (patchMotions_.set(m) ? "" : " from its condition in ")
+                << (patchMotions_.set(m) ? word::null : pointDisplacement_.name())
+                << ")." << nl << "The mesh has not been moved." << nl
+                << exit(FatalError);
+        }
         if (emptyDir_ >= 0)
         {
             surfaceDisp[m].col(emptyDir_).setZero();
@@ -203,6 +215,13 @@ void Foam::rbfQuaternionMotionSolver::solve()
         {
             centreDisp.row(c) = surfaceDisp[src.moving].row(src.point);
             rbfq::RigidMotion rm = surfaceMotions[src.moving][src.point];
+            if (src.mirror)
+            {
+                const rbfq::Vec3 n(rbfqConvert::toVec3(mirrorNormal_));
+                const rbfq::Vec3 d(centreDisp.row(c).transpose());
+                centreDisp.row(c) = (d - 2*n*n.dot(d)).transpose();
+                rm = mirrored(rm);
+            }
             // In 2D the centre sits in the projection plane: move the
             // translation there too, so that rm applies to projected points
             if (emptyDir_ >= 0)
@@ -243,6 +262,13 @@ void Foam::rbfQuaternionMotionSolver::solve()
             v[emptyDir_] = 0;
         }
         disp[freePoints_[i]] = v;
+    }
+
+    // Points of symmetry patches stay in their planes
+    forAll(slidingPoints_, k)
+    {
+        vector& v = disp[slidingPoints_[k]];
+        v = slidingProjections_[k] & v;
     }
 
     // Boundary points: exactly their prescribed motion

@@ -56,6 +56,13 @@ Description
     plane: the front and back points of a column get the same in-plane
     displacement, rotations are about the plane's normal.
 
+    Constraint patches: the points of symmetryPlane and symmetry patches
+    slide in their planes (their displacement is projected); with exactly
+    one symmetryPlane patch the centres are mirrored across it too, so that
+    a half-model moves as the whole model would.  Wedge meshes, cyclic and
+    other coupled patches, and static patches with slip conditions are
+    refused with an error naming the patch.
+
     Computed from the reference mesh (points0) and the current boundary
     motion: repeated steps never accumulate drift.
 
@@ -168,7 +175,16 @@ class rbfQuaternionMotionSolver
 
             //- Index into that moving patch's merged surface
             int point;
+
+            //- The mirror image across the symmetry plane of that point?
+            bool mirror;
         };
+
+        //- The symmetry plane whose mirror images of the centres are
+        //  centres too (the interpolated motion is then symmetric about
+        //  it): its unit normal (zero: none) and a point on it
+        vector mirrorNormal_ = Zero;
+        point mirrorOrigin_ = Zero;
 
         //- Moving patch ids
         labelList movingPatchIDs_;
@@ -200,6 +216,15 @@ class rbfQuaternionMotionSolver
         //- For each free point, its position among those evaluated (in 2D
         //  the front and back points of a column share one)
         labelList freeToUnique_;
+
+        //- Free points on symmetryPlane and symmetry patches: they slide
+        //  in their plane (their displacement is projected on it)
+        labelList slidingPoints_;
+
+        //- For each sliding point, the projection on the directions it may
+        //  move in (I - n n for one plane, t t along the line where two
+        //  meet, 0 where three meet)
+        List<tensor> slidingProjections_;
 
         //- The core's computation
         std::unique_ptr<rbfq::MeshMotion> motion_;
@@ -234,6 +259,17 @@ class rbfQuaternionMotionSolver
 
         //- Gather the patches, build centres and the core's set-up
         void setUp();
+
+        //- The symmetry plane to mirror the centres across, if there is
+        //  exactly one symmetryPlane patch
+        void findMirrorPlane();
+
+        //- The mirror image of a rigid motion across the mirror plane
+        rbfq::RigidMotion mirrored(const rbfq::RigidMotion& m) const;
+
+        //- Reject the patches this solver cannot follow (wedge, cyclic)
+        //  and find the sliding points of symmetry patches
+        void setConstraints(const boolList& onBoundary);
 
         //- Read the method's state of the start time, if there is one
         void readState();

@@ -190,6 +190,24 @@ void Foam::rbfQuaternionMotionSolver::readPatches()
         }
     }
 
+    // Static patches hold their points fixed: a sliding condition there
+    // would be silently ignored
+    auto checkNotSliding = [&](const label patchi)
+    {
+        const word& t = pointDisplacement_.boundaryField()[patchi].type();
+        if (t == "slip" || t == "fixedNormalSlip")
+        {
+            FatalIOErrorInFunction(d)
+                << "rbfQuaternion: static patch '" << pbm[patchi].name()
+                << "' has the sliding condition " << t << " in "
+                << pointDisplacement_.name() << ", which this solver does"
+                << " not follow: the points of static patches stay fixed."
+                << nl << "Make the patch a symmetryPlane or symmetry patch"
+                << " (its points then slide in its plane), or give it a"
+                << " fixedValue condition." << nl << exit(FatalIOError);
+        }
+    };
+
     // Static patches: given, or every other non-constraint patch
     if (d.found("staticPatches"))
     {
@@ -224,6 +242,10 @@ void Foam::rbfQuaternionMotionSolver::readPatches()
             }
         }
         staticPatchIDs_.transfer(ids);
+    }
+    for (const label patchi : staticPatchIDs_)
+    {
+        checkNotSliding(patchi);
     }
 }
 

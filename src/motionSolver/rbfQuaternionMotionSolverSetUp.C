@@ -16,6 +16,13 @@ Description
 #include "transformField.H"
 #include "Pstream.H"
 #include "clockTime.H"
+#include "wedgePolyPatch.H"
+#include "symmetryPlanePolyPatch.H"
+#include "symmetryPolyPatch.H"
+#include "coupledPolyPatch.H"
+#include "PatchTools.H"
+
+#include <map>
 
 #include <algorithm>
 #include <tuple>
@@ -188,7 +195,28 @@ void Foam::rbfQuaternionMotionSolver::setUp()
         CentreSource src;
         src.moving = std::get<4>(c);
         src.point = std::get<5>(c);
+        src.mirror = false;
         centreSources_.push_back(src);
+    }
+
+    // Their mirror images across a symmetry plane (those not on it)
+    findMirrorPlane();
+    if (mag(mirrorNormal_) > 0)
+    {
+        const rbfq::Vec3 n(rbfqConvert::toVec3(mirrorNormal_));
+        const rbfq::Vec3 o(rbfqConvert::toVec3(mirrorOrigin_));
+        const std::size_t nOwn = centres.size();
+        for (std::size_t k = 0; k < nOwn; ++k)
+        {
+            const double h = n.dot(centres[k] - o);
+            if (std::abs(h) > mergeTol)
+            {
+                centres.push_back(centres[k] - 2*h*n);
+                CentreSource src(centreSources_[k]);
+                src.mirror = true;
+                centreSources_.push_back(src);
+            }
+        }
     }
 
     rbfq::PointArray centreArray(label(centres.size()), 3);
@@ -216,6 +244,7 @@ void Foam::rbfQuaternionMotionSolver::setUp()
         }
     }
     freePoints_.transfer(free);
+    setConstraints(onBoundary);
 
     // The positions to evaluate: in 2D the front and back points of a
     // column project onto one position, evaluated once
@@ -385,4 +414,177 @@ void Foam::rbfQuaternionMotionSolver::storeState()
     state_->set("method", word(motion_->settings().method));
     state_->set("nCentres", label(motion_->nCentres()));
     state_->set("state", values);
+}
+
+
+void Foam::rbfQuaternionMotionSolver::setConstraints(const boolList& onBoundary)
+{
+    const polyBoundaryMesh& pbm = mesh().boundaryMesh();
+
+    // Patches whose points this solver cannot move consistently
+    forAll(pbm, patchi)
+    {
+        const polyPatch& pp = pbm[patchi];
+        if (isA<wedgePolyPatch>(pp))
+        {
+            FatalErrorInFunction
+                << "rbfQuaternion: patch '" << pp.name() << "' is a wedge:"
+                << " axisymmetric (wedge) meshes are not supported (their"
+                << " points would have to turn with the wedge, not stay in"
+                << " a plane)." << nl
+                << "Use a 3D mesh, or a one-cell-thick 2D mesh with empty"
+                << " front and back." << nl << exit(FatalError);
+        }
+        if (isA<coupledPolyPatch>(pp) && !isA<processorPolyPatch>(pp))
+        {
+            FatalErrorInFunction
+                << "rbfQuaternion: patch '" << pp.name() << "' is of coupled"
+                << " type " << pp.type() << ": cyclic and other coupled"
+                << " patches are not supported (the points of their two"
+                << " sides would move differently)." << nl
+                << "Make its points a static patch, or use another motion"
+                << " solver for this mesh." << nl << exit(FatalError);
+        }
+    }
+
+    // Free points on symmetry patches: the normals of the planes they must
+    // stay in
+    std::map<label, std::vector<vector>> normals;
+    forAll(pbm, patchi)
+    {
+        const polyPatch& pp = pbm[patchi];
+        const bool plane = isA<symmetryPlanePolyPatch>(pp);
+        if (!plane && !isA<symmetryPolyPatch>(pp))
+        {
+            continue;
+        }
+        const labelList& mp = pp.meshPoints();
+        // Parallel-consistent point normals (for symmetryPlane the plane's)
+        const tmp<pointField> tn
+        (
+            plane
+          ? tmp<pointField>
+            (
+                new pointField
+                (
+                    mp.size(), refCast<const symmetryPlanePolyPatch>(pp).n()
+                )
+            )
+          : PatchTools::pointNormals(mesh(), pp)
+        );
+        forAll(mp, i)
+        {
+            if (!onBoundary[mp[i]])
+            {
+                normals[mp[i]].push_back(tn()[i]/max(mag(tn()[i]), VSMALL));
+            }
+        }
+    }
+
+    slidingPoints_.setSize(label(normals.size()));
+    slidingProjections_.setSize(label(normals.size()));
+    label k = 0;
+    for (const auto& pn : normals)
+    {
+        // Independent normals (Gram-Schmidt)
+        std::vector<vector> basis;
+        for (const vector& n : pn.second)
+        {
+            vector r(n);
+            for (const vector& b : basis)
+            {
+                r -= (r & b)*b;
+            }
+            if (mag(r) > 1e-3)
+            {
+                basis.push_back(r/mag(r));
+            }
+        }
+        tensor P(tensor::I);
+        for (const vector& b : basis)
+        {
+            P -= b*b;
+        }
+        slidingPoints_[k] = pn.first;
+        slidingProjections_[k] = P;
+        ++k;
+    }
+
+    if (returnReduce(slidingPoints_.size(), sumOp<label>()))
+    {
+        Info<< "rbfQuaternion: "
+            << returnReduce(slidingPoints_.size(), sumOp<label>())
+            << " points of symmetry patches slide in their planes" << endl;
+    }
+}
+
+
+void Foam::rbfQuaternionMotionSolver::findMirrorPlane()
+{
+    const polyBoundaryMesh& pbm = mesh().boundaryMesh();
+    mirrorNormal_ = Zero;
+    mirrorOrigin_ = Zero;
+
+    label nPlanes = 0;
+    forAll(pbm, patchi)
+    {
+        const polyPatch& pp = pbm[patchi];
+        if (!isA<symmetryPlanePolyPatch>(pp))
+        {
+            continue;
+        }
+        // The plane from the processors that have faces of it
+        const label nFaces = returnReduce(pp.size(), sumOp<label>());
+        if (nFaces == 0)
+        {
+            continue;
+        }
+        ++nPlanes;
+        vector n
+        (
+            pp.size() ? refCast<const symmetryPlanePolyPatch>(pp).n() : Zero
+        );
+        reduce(n, maxMagSqrOp<vector>());
+        vector sumX(pp.size() ? sum(pp.localPoints()) : Zero);
+        label nX = pp.nPoints();
+        reduce(sumX, sumOp<vector>());
+        reduce(nX, sumOp<label>());
+        mirrorNormal_ = n/mag(n);
+        mirrorOrigin_ = sumX/max(nX, label(1));
+    }
+    if (nPlanes > 1)
+    {
+        // Mirroring across several planes would need every combination of
+        // images: the points of each plane are only kept in it
+        mirrorNormal_ = Zero;
+        Info<< "rbfQuaternion: " << nPlanes << " symmetryPlane patches: the"
+            << " centres are not mirrored (only with one); the points of"
+            << " each plane slide in it" << endl;
+    }
+}
+
+
+rbfq::RigidMotion Foam::rbfQuaternionMotionSolver::mirrored
+(
+    const rbfq::RigidMotion& m
+) const
+{
+    // S x = x - 2 n (n . (x - o)): the image motion is S m S.  Its rotation
+    // is the reflected rotation: the quaternion's vector part reflected and
+    // negated (a reflection reverses the sense of turning)
+    const rbfq::Vec3 n(rbfqConvert::toVec3(mirrorNormal_));
+    const rbfq::Vec3 o(rbfqConvert::toVec3(mirrorOrigin_));
+    auto reflect = [&](const rbfq::Vec3& x)
+    {
+        return rbfq::Vec3(x - 2*n*n.dot(x - o));
+    };
+    const rbfq::Vec3 u(m.rotation.vec());
+    const rbfq::Vec3 uReflected(u - 2*n*n.dot(u));
+    const Eigen::Quaterniond q
+    (
+        m.rotation.w(), -uReflected.x(), -uReflected.y(), -uReflected.z()
+    );
+    // T' = S m S (0) - R' 0
+    const rbfq::Vec3 t(reflect(m.apply(reflect(rbfq::Vec3::Zero()))));
+    return rbfq::RigidMotion(q, t);
 }
