@@ -44,7 +44,7 @@ missing=""
 for row in \
     "| RBF, inverse quadratic, eps 1" \
     "| RBF, Wendland C2, Rs 11 |" \
-    "| Hybrid, Wendland C2 Rs 11, Gaussian weight eps 1 |" \
+    "| Hybrid (hybridBlend thesis), Wendland C2 Rs 11, Gaussian weight eps 1 |" \
     "| OpenFOAM displacementLaplacian, diffusivity " \
     "| ↳ *thesis, Table 5.1" \
     "| ↳ *thesis, Table 5.6" \
@@ -86,7 +86,7 @@ fi
 # The hybrid's cell at 30 degrees is the function object's row at time 30
 dat=study/cases/hyb-g1/postProcessing/quality/0/meshQualityMetrics.dat
 expected="$(awk '!/^#/ && $1 == 30 { printf "%.3f / %.3f / %.3f", $4, $5, $6 }' "$dat" 2>/dev/null)"
-row="$(grep -F "| Hybrid, Wendland C2 Rs 11, Gaussian weight eps 1 |" "$table" | head -1)"
+row="$(grep -F "| Hybrid (hybridBlend thesis), Wendland C2 Rs 11, Gaussian weight eps 1 |" "$table" | head -1)"
 if [ -n "$expected" ] && [ "$(echo "$row" | awk -F' \\| ' '{ print $3 }')" = "$expected" ]
 then
     pass "hybrid at 30 degrees = the function object's row ($expected)"

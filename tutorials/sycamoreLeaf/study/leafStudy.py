@@ -122,9 +122,11 @@ def read_cell_field(path, n_cells):
 
 
 class Mesh2D:
-    """The one-cell-thick mesh of a case seen from its lower z plane."""
+    """The one-cell-thick mesh of a case seen from its lower z plane; bodies:
+    the wall patches (the leaf, or the airfoil's elements), outer: the far
+    boundary."""
 
-    def __init__(self, case):
+    def __init__(self, case, bodies=("leaf",), outer="outer"):
         poly = os.path.join(case, "constant", "polyMesh")
         self.case = case
         self.points0 = read_points(os.path.join(poly, "points"))
@@ -145,16 +147,21 @@ class Mesh2D:
                 self.tri_cells.append(owner[i])
         self.tri_cells = np.array(self.tri_cells)
 
+        # the walls' edges in the lower plane: all (leaf_edges), by patch
         self.leaf_edges = []
-        start, n = self.patches["leaf"]
-        for i in range(start, start + n):
-            low = [p for p in faces[i] if z[p] < z_mid]
-            if len(low) == 2:
-                self.leaf_edges.append(low)
+        self.patch_edges = {}
+        for patch in bodies:
+            start, n = self.patches[patch]
+            self.patch_edges[patch] = []
+            for i in range(start, start + n):
+                low = [p for p in faces[i] if z[p] < z_mid]
+                if len(low) == 2:
+                    self.patch_edges[patch].append(low)
+            self.leaf_edges += self.patch_edges[patch]
 
         leaf_pts = sorted({p for e in self.leaf_edges for p in e})
         self.leaf_xy0 = self.points0[leaf_pts, :2]
-        start, n = self.patches["outer"]
+        start, n = self.patches[outer]
         outer_pts = sorted({p for i in range(start, start + n) for p in faces[i]})
         self.outer_radius = float(np.hypot(*self.points0[outer_pts, :2].T).max())
         self.n_plane_points = int(np.sum(z < z_mid))
@@ -374,6 +381,17 @@ def spearman(x, y):
     return sxy / math.sqrt(sxx * syy) if sxx > 0 and syy > 0 else float("nan")
 
 
+def status_label(run):
+    """A run's label, with the library's refusal or a failed run said."""
+    label = run.label
+    if run.status == "rejected" and run.message:
+        label += " — **not solvable as stated**; the library: “%s”" % \
+            " ".join(run.message).replace("|", "/")
+    elif run.status == "failed":
+        label += " — **the run failed** (see its log)"
+    return label
+
+
 def write_table(path, runs, thesis, angles, cap, mesh, quick, picture_runs):
     span, box = mesh.leaf_span()
     out = []
@@ -392,12 +410,7 @@ def write_table(path, runs, thesis, angles, cap, mesh, quick, picture_runs):
       + " | critical angle [°] |")
     w("|---|" + "---|" * len(angles) + "---|")
     for run in runs:
-        label = run.label
-        if run.status == "rejected" and run.message:
-            label += " — **not solvable as stated**; the library: “%s”" % \
-                " ".join(run.message).replace("|", "/")
-        elif run.status == "failed":
-            label += " — **the run failed** (see its log)"
+        label = status_label(run)
         if run.group == "fallback" and run.status == "ok":
             extra = []
             if run.setup:
@@ -522,6 +535,12 @@ def write_table(path, runs, thesis, angles, cap, mesh, quick, picture_runs):
     for run in runs:
         if run.group == "fallback" and run.note:
             w("- %s: %s" % (run.label, run.note))
+    for run in runs:
+        if run.group == "new":
+            w("- %s: a method the thesis does not have (no thesis figures); "
+              "the hybrid rows above it set `hybridBlend thesis`, the "
+              "thesis's blend, explicitly (the library's default is now "
+              "`gapAware`)." % run.label)
     base = [r for r in runs if r.group == "baseline"]
     for run in base:
         w("- %s: OpenFOAM's own Laplacian solver, the baseline a user would "
@@ -540,7 +559,8 @@ def write_table(path, runs, thesis, angles, cap, mesh, quick, picture_runs):
 
 def short(run):
     s = re.sub(r" \(nearest.*\)$", "", run.label)
-    s = s.replace("RBF, ", "").replace("Hybrid, Wendland C2 Rs 11, ", "hybrid ")
+    s = s.replace("RBF, ", "").replace(
+        "Hybrid (hybridBlend thesis), Wendland C2 Rs 11, ", "hybrid ")
     return s
 
 
@@ -591,16 +611,21 @@ def plot_quality(path, runs, cap):
     plt.close(fig)
 
 
-def plot_fields(path, runs_by_id, picture_runs, angles, mesh, window):
-    """The mesh within +-window of the leaf's centre coloured by f_ss: one row
-    per run, one column per angle, one colour scale from 0 to 1."""
+def plot_fields(path, runs_by_id, picture_runs, angles, mesh, window,
+                centre=None, subject="the leaf", angle_text=None):
+    """The mesh within +-window of the leaf's centre (or of centre) coloured
+    by f_ss: one row per run, one column per angle, one colour scale from 0
+    to 1.  angle_text(angle): a column's title (default "N°")."""
+    angle_text = angle_text or (lambda a: "%s°" % fmt_angle(a))
     rows = [runs_by_id[i] for i in picture_runs if i in runs_by_id]
     fig, axes = plt.subplots(len(rows), len(angles),
                              figsize=(4.8 * len(angles) + 1.0, 4.9 * len(rows)),
                              squeeze=False)
     cmap = plt.get_cmap("viridis", 20)     # 20 levels of 0.05: flat colours
     norm = matplotlib.colors.Normalize(0, 1)
-    centre = 0.5 * (mesh.leaf_xy0.min(axis=0) + mesh.leaf_xy0.max(axis=0))
+    if centre is None:
+        centre = 0.5 * (mesh.leaf_xy0.min(axis=0) + mesh.leaf_xy0.max(axis=0))
+    centre = np.asarray(centre, dtype=float)
     for r, run in enumerate(rows):
         for c, angle in enumerate(angles):
             ax = axes[r][c]
@@ -612,11 +637,11 @@ def plot_fields(path, runs_by_id, picture_runs, angles, mesh, window):
             time = fmt_angle(angle)
             field = os.path.join(run.case, time, "fSizeShape")
             value = run.at(angle)
-            title = "%s, %s°" % (run.label, time)
+            title = "%s, %s" % (run.label, angle_text(angle))
             if not isinstance(value, tuple) or not os.path.exists(field):
                 ax.set_title(title, fontsize=8.5)
                 if value == "inverted":
-                    why = "inverted cells from %s°" % fmt_angle(run.critical()[1])
+                    why = "invalid cells from %s" % angle_text(run.critical()[1])
                 else:
                     why = "not reached"
                 ax.text(centre[0], centre[1], why, ha="center", va="center",
@@ -643,15 +668,15 @@ def plot_fields(path, runs_by_id, picture_runs, angles, mesh, window):
             d = float(np.sqrt(((leaf_pts - w) ** 2).sum(axis=1)).min())
             ax.plot([w[0]], [w[1]], "o", mfc="none", mec="red", ms=13, mew=1.6)
             ax.set_title("%s\nmean %.3f, min %.3f; red circle: the worst cell,\n"
-                         "%.2f from the leaf" % (title, value[0], value[2], d),
+                         "%.2f from %s" % (title, value[0], value[2], d, subject),
                          fontsize=8.5)
     fig.subplots_adjust(left=0.02, right=0.86, bottom=0.02, top=0.88,
                         wspace=0.05, hspace=0.2)
     cax = fig.add_axes([0.885, 0.15, 0.025, 0.68])
     fig.colorbar(matplotlib.cm.ScalarMappable(norm=norm, cmap=cmap), cax=cax,
                  label="size-shape quality $f_{ss}$")
-    fig.suptitle("The mesh around the leaf coloured by $f_{ss}$ (0: degenerate, "
-                 "1: the reference size and an ideal shape)", fontsize=10)
+    fig.suptitle("The mesh around %s coloured by $f_{ss}$ (0: degenerate, "
+                 "1: the reference size and an ideal shape)" % subject, fontsize=10)
     fig.savefig(path, dpi=105)
     plt.close(fig)
 

@@ -1,0 +1,474 @@
+#!/usr/bin/env python3
+"""The airfoil studies: the thesis's settings on the four-element airfoil.
+
+    airfoilStudy.py fourElementAirfoil   the whole airfoil turning about the
+                                         origin, 1 degree per step: critical
+                                         angle, f_ss at 15, 30, 45, 60 degrees
+    airfoilStudy.py slatsAndFlaps        the slat and flaps deflected about
+                                         their hinges at the tutorial's rates
+                                         (flap2 1 degree per step), on past
+                                         the setting (step 40) to the first
+                                         invalid mesh: the limit deflection of
+                                         each part, f_ss at the setting
+
+Run by the tutorials' Allstudy (the OpenFOAM environment and the libraries
+set up).  Each setting is one moveDynamicMesh on its own copy of one mesh
+(made once with the tutorial's airfoilFunctions), with the meshQualityMetrics
+function object ending the run at the first invalid cell (checkMesh's
+criterion: a non-positive volume or a wrongly oriented face pyramid).  Where
+the first invalid cells are: the run is restarted from its last written time
+to the first invalid step, without stopAtInverted, and the cells the function
+object gives f_ss = 0 at that step are located.
+
+The tables and pictures use the leaf study's machinery
+(../../sycamoreLeaf/study/leafStudy.py: the OpenFOAM readers, the function
+object's table, the f_ss pictures).  Output: study/cases/<setting>/ (the
+runs), study/results/table.md and the picture, and for the full study copies
+in doc/ (<case>Study.md, <case>Study.png).
+
+Options: --mesh-scale S (default 3: the tutorials' -coarse mesh), --quick
+(three settings, a short cap; doc/ is not written), --cap N.
+"""
+
+import argparse
+import math
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+AIRFOIL = os.path.dirname(HERE)                        # tutorials/fourElementAirfoil
+TUTORIALS = os.path.dirname(AIRFOIL)
+sys.path.insert(0, os.path.join(TUTORIALS, "sycamoreLeaf", "study"))
+import leafStudy as ls                                   # noqa: E402
+
+WALLS = ("slat", "main", "flap1", "flap2")
+DEG = math.pi / 180
+
+# Thesis-named settings: (id, group, label, coeffs); "laplacian:<diffusivity>"
+# for OpenFOAM's displacementLaplacian
+def settings(case):
+    eps = ("0.1", "1", "2") if case == "slatsAndFlaps" else ("0.1", "1")
+    s = [("rbf-exp-%s" % e, "rbf", "RBF, exponential, eps %s" % e,
+          ["method", "rbf", "kernel", "exponential", "shapeParameter", e])
+         for e in eps]
+    for k, rss in (("WendlandC0", ("5", "19")), ("WendlandC2", ("2", "10"))):
+        for rs in rss:
+            s.append(("rbf-%s-%s" % (k[-2:].lower(), rs), "rbf",
+                      "RBF, Wendland %s, Rs %s" % (k[-2:], rs),
+                      ["method", "rbf", "kernel", k, "supportRadius", rs]))
+    hyb = ["method", "hybrid", "kernel", "WendlandC2", "supportRadius", "2"]
+    for wid, wlabel, w in (("g05", "Gaussian weight eps 0.5",
+                            ["weight", "Gaussian", "weightShapeParameter", "0.5"]),
+                           ("g2", "Gaussian weight eps 2",
+                            ["weight", "Gaussian", "weightShapeParameter", "2"]),
+                           ("wc0", "Wendland C0 weight", ["weight", "WendlandC0"])):
+        s.append(("hyb-%s" % wid, "hybrid",
+                  "Hybrid (hybridBlend thesis), Wendland C2 Rs 2, %s" % wlabel,
+                  hyb + ["hybridBlend", "thesis"] + w))
+    g2 = ["weight", "Gaussian", "weightShapeParameter", "2"]
+    s.append(("hyb-ga-g2", "new",
+              "Hybrid (hybridBlend gapAware), Wendland C2 Rs 2, Gaussian weight eps 2",
+              hyb + ["hybridBlend", "gapAware"] + g2))
+    s.append(("hyb-ga-10-g2", "new",
+              "Hybrid (hybridBlend gapAware), Wendland C2 Rs 10, Gaussian weight eps 2",
+              ["method", "hybrid", "kernel", "WendlandC2", "supportRadius", "10",
+               "hybridBlend", "gapAware"] + g2))
+    s.append(("rmr-c2-10", "new", "rigidMotionRbf, Wendland C2 Rs 10",
+              ["method", "rigidMotionRbf", "kernel", "WendlandC2", "supportRadius", "10"]))
+    walls = "(%s)" % " ".join(WALLS)
+    for i, d in enumerate(("quadratic inverseDistance", "inverseDistance",
+                           "inverseVolume")):
+        s.append(("laplacian-%d" % (i + 1), "baseline",
+                  "OpenFOAM displacementLaplacian, diffusivity %s%s" % (
+                      d, " %s" % walls if "Distance" in d else ""),
+                  "laplacian:" + d + (" " + walls if "Distance" in d else "")))
+    return s
+
+
+QUICK = ("rbf-c2-10", "hyb-g2", "rmr-c2-10")
+
+CASES = {
+    "fourElementAirfoil": dict(
+        cap=180, angles=(15, 30, 45, 60), picture=("rbf-c2-10", "rmr-c2-10"),
+        picture_angles=(60, 90), write=15, window=0.75, centre=(0.0, 0.0),
+        angle_entry="omega constant %.17g;" % DEG, distance=0.05,
+        thesis={"rbf-c2-10": "no inverted cell at 90°, mean f_ss 0.966 at 60°"}),
+    "slatsAndFlaps": dict(
+        cap=160, angles=(20, 40), picture=("rbf-c2-10", "hyb-ga-10-g2", "rmr-c2-10"),
+        picture_angles=(20, 40), write=20, window=0.55, centre=(0.0, -0.05),
+        angle_entry="angle polynomial ((1 1));", distance=0.05,
+        thesis={"rbf": "plain RBF: mean f_ss 0.90 to 0.93 at the setting",
+                "hybrid": "the thesis's hybrid: inverted cells (failed)"}),
+}
+RATES = (("slat", 0.625), ("flap1", 0.5), ("flap2", 1.0))   # degrees per step
+
+
+def sh(cmd, cwd, log=None):
+    """Run a shell command in cwd; its output to log (or discarded)."""
+    with open(os.path.join(cwd, log) if log else os.devnull, "w") as out:
+        return subprocess.call(["bash", "-c", cmd], cwd=cwd, stdout=out,
+                               stderr=subprocess.STDOUT)
+
+
+def foam(cwd, path, entry, value=None, remove=False):
+    args = ["foamDictionary", "-precision", "17", "-entry", entry]
+    args += ["-remove"] if remove else ["-set", value]
+    r = subprocess.run(args + [path], cwd=cwd, capture_output=True, text=True)
+    if r.returncode != 0 and not remove:
+        sys.exit("airfoilStudy: foamDictionary %s %s: %s" % (entry, path, r.stderr))
+
+
+# --------------------------------------------------------------------------
+# The runs
+
+def make_mesh(case_dir, mesh, scale):
+    os.makedirs(mesh)
+    for d in ("0.orig", "constant", "system"):
+        shutil.copytree(os.path.join(case_dir, d), os.path.join(mesh, d))
+        # slatsAndFlaps includes fourElementAirfoil's files by relative path
+        for root, _, files in os.walk(os.path.join(mesh, d)):
+            for f in files:
+                path = os.path.join(root, f)
+                text = open(path).read()
+                if '"../../fourElementAirfoil/' in text:
+                    with open(path, "w") as out:
+                        out.write(text.replace('"../../fourElementAirfoil/',
+                                               '"%s/' % AIRFOIL))
+    funcs = os.path.join(AIRFOIL, "airfoilFunctions")
+    rc = sh('. "$WM_PROJECT_DIR/bin/tools/RunFunctions" && . "%s" && '
+            'airfoilMesh "%s" %s' % (funcs, os.path.join(AIRFOIL, "airfoil.py"),
+                                     scale), mesh, "log.mesh")
+    if rc != 0:
+        sys.exit("airfoilStudy: the mesh failed: see %s/log.mesh" % mesh)
+
+
+def new_case(mesh, d, cap, write, conf):
+    shutil.rmtree(d, ignore_errors=True)
+    os.makedirs(d)
+    for x in ("constant", "system"):
+        shutil.copytree(os.path.join(mesh, x), os.path.join(d, x))
+    shutil.copytree(os.path.join(mesh, "0.orig"), os.path.join(d, "0"))
+    cd = "system/controlDict"
+    foam(d, cd, "endTime", str(cap))
+    foam(d, cd, "writeInterval", str(write))
+    foam(d, cd, "functions", """{
+        quality
+        {
+            type            meshQualityMetrics;
+            libs            ("librbfQuaternionFunctionObjects.so");
+            stopAtInverted  true;
+            %s
+            patches         (%s);
+            distance        %g;
+        }
+    }""" % (conf["angle_entry"], " ".join(WALLS), conf["distance"]))
+
+
+def set_coeffs(d, coeffs):
+    dm = "constant/dynamicMeshDict"
+    for k in ("method", "kernel", "supportRadius", "shapeParameter", "weight",
+              "weightShapeParameter", "regularization", "hybridBlend"):
+        foam(d, dm, "rbfQuaternionCoeffs/" + k, remove=True)
+    for k, v in zip(coeffs[::2], coeffs[1::2]):
+        foam(d, dm, "rbfQuaternionCoeffs/" + k, v)
+
+
+def set_laplacian(d, diffusivity, moving):
+    """airfoilFunctions' laplacianMotion (the tutorials' Allrun -laplacian),
+    kept (its originals not put back), then the diffusivity."""
+    rc = sh('. "%s" && laplacianMotion %s && rm -f constant/*.allrunSave '
+            'system/*.allrunSave' % (os.path.join(AIRFOIL, "airfoilFunctions"),
+                                     " ".join(moving)), d)
+    if rc != 0:
+        sys.exit("airfoilStudy: laplacianMotion failed in %s" % d)
+    foam(d, "constant/dynamicMeshDict", "displacementLaplacianCoeffs/diffusivity",
+         diffusivity)
+
+
+def run_case(d):
+    t0 = time.time()
+    rc = sh("moveDynamicMesh", d, ls.LOG)
+    log = open(os.path.join(d, ls.LOG)).read()
+    if rc == 0 and "\nEnd" in log:
+        status = "ok"
+    elif "RBF system cannot be trusted" in log:
+        status = "rejected"
+    else:
+        status = "failed"
+    return status, time.time() - t0
+
+
+def written_times(d):
+    out = []
+    for x in os.listdir(d):
+        try:
+            out.append((float(x), x))
+        except ValueError:
+            pass
+    return sorted(out)
+
+
+def locate_invalid(d, run, mesh):
+    """Restart the run from its last written time before its first invalid
+    step to that step (no stopAtInverted); the cells with f_ss = 0 there.
+    Returns a dict (step, cells, nearest patch and distance, position) or
+    None."""
+    crit, first, inverted = run.critical()
+    if not inverted:
+        return None
+    step = int(round(first))
+    cd = "system/controlDict"
+    foam(d, cd, "startFrom", "latestTime")
+    foam(d, cd, "endTime", str(step))
+    foam(d, cd, "writeInterval", "1")
+    foam(d, cd, "functions/quality/stopAtInverted", "false")
+    sh("moveDynamicMesh", d, "log.moveDynamicMesh.invalid")
+    name = ls.fmt_angle(step)
+    field = os.path.join(d, name, "fSizeShape")
+    if not os.path.exists(field):
+        return {"step": step, "cells": None}
+    fss = ls.read_cell_field(field, mesh.n_cells)
+    xy = mesh.points(d, name)[:, :2]
+    bad = [k for k, c in enumerate(mesh.tri_cells) if fss[c] <= 0]
+    if not bad:
+        return {"step": step, "cells": 0}
+    centres = np.array([xy[mesh.tri_faces[k]].mean(axis=0) for k in bad])
+    best = None
+    for patch, edges in mesh.patch_edges.items():
+        pts = xy[sorted({p for e in edges for p in e})]
+        dist = np.sqrt(((centres[:, None, :] - pts[None, :, :]) ** 2).sum(axis=2)).min(axis=1)
+        for i, v in enumerate(dist):
+            if best is None or v < best[0]:
+                best = (v, patch, centres[i])
+        if patch == WALLS[0]:
+            far = dist.copy()
+        else:
+            far = np.minimum(far, dist)
+    return {"step": step, "cells": len(bad), "patch": best[1], "distance": best[0],
+            "at": best[2], "farthest": float(far.max())}
+
+
+# --------------------------------------------------------------------------
+# The table
+
+def deflections(step):
+    return ", ".join("%s %g°" % (p, round(r * step, 3)) for p, r in RATES)
+
+
+def where_text(loc):
+    if not loc:
+        return "—"
+    if not loc.get("cells"):
+        return "step %d (cells not located)" % loc["step"]
+    return ("%d cell%s; nearest %.3f from %s at (%.3f, %.3f); farthest %.2f "
+            "from the airfoil" % (loc["cells"], "s" if loc["cells"] > 1 else "",
+                                   loc["distance"], loc["patch"],
+                                   loc["at"][0], loc["at"][1], loc["farthest"]))
+
+
+def write_table(path, case, runs, locs, conf, cap, mesh, scale, quick, seconds):
+    out = []
+    w = out.append
+    slats = case == "slatsAndFlaps"
+    angles = conf["angles"]
+    w("# %s: the thesis's settings on this mesh" % (
+        "Slats and flaps" if slats else "Four-element airfoil"))
+    w("")
+    w("Generated by `tutorials/%s/Allstudy%s` from its runs: do not edit." % (
+        case, " -quick" if quick else ""))
+    meshtext = ("the **coarse mesh** (airfoil.py's sizes × %g, the tutorials' "
+                "`-coarse`), %d points per z plane, %d cells" % (
+                    scale, mesh.n_plane_points, mesh.n_cells)) if scale == 3 else (
+        "meshScale %g: %d points per z plane, %d cells" % (
+            scale, mesh.n_plane_points, mesh.n_cells))
+    if slats:
+        w("The main element fixed; the slat (nose down), flap1 and flap2 "
+          "(trailing edge down) turning about their hinges at the tutorial's "
+          "rates, %s per step, past the high-lift setting (step 40) until the "
+          "first invalid mesh (at most %d steps). Mesh: %s." % (
+              deflections(1), cap, meshtext))
+    else:
+        w("The whole airfoil turning about the origin, 1° per step, until the "
+          "first invalid mesh (at most %d°). Mesh: %s." % (cap, meshtext))
+    w("Each cell: mean / standard deviation / minimum of the size-shape quality "
+      "f_ss (METHOD.md section 5); *inverted*: the mesh was invalid by then "
+      "(checkMesh's criterion: a non-positive volume or a wrongly oriented face "
+      "pyramid). Near: the cells within %g of the airfoil's walls. Rows marked ↳ "
+      "are the thesis's figures (METHOD.md section 6)." % conf["distance"])
+    w("")
+    if slats:
+        cols = ["step %s (%s)" % (ls.fmt_angle(a), "the setting" if a == 40
+                                  else deflections(a)) for a in angles]
+        head = (["setting"] + ["%s, all cells" % c for c in cols]
+                + ["%s, near" % c for c in cols[-1:]]
+                + ["last valid step", "limit deflections", "first invalid cells"])
+    else:
+        head = (["setting"] + ["%s°" % ls.fmt_angle(a) for a in angles]
+                + ["critical angle [°]", "first invalid cells"])
+    w("| " + " | ".join(head) + " |")
+    w("|" + "---|" * len(head))
+    for run in runs:
+        label = ls.status_label(run)
+        ok = run.status == "ok"
+        cells = [ls.fmt_cell(run.at(a)) if ok else "—" for a in angles]
+        crit = ls.critical_text(run, cap)
+        loc = locs.get(run.id)
+        if slats:
+            cells += [ls.fmt_cell(run.at(angles[-1], "near:")) if ok else "—"]
+            c, reached, inverted = run.critical() if ok and run.rows else (None, None, False)
+            crit_step = (c if inverted else reached) if ok and run.rows else None
+            if ok and run.rows and inverted and (c or 0) < 40:
+                label += " — **fails before the setting**"
+            limit = deflections(crit_step) + (" (cap)" if not inverted else "") \
+                if crit_step is not None else "—"
+            cells += [crit, limit]
+        else:
+            cells += [crit]
+        where = where_text(loc)
+        if loc:
+            where = ("step %d (%s): " % (loc["step"], deflections(loc["step"]))
+                     if slats else "%d°: " % loc["step"]) + where
+        w("| %s | %s | %s |" % (label, " | ".join(cells), where))
+        fig = conf["thesis"].get(run.id) or (
+            conf["thesis"].get(run.group) if slats and run.group in ("rbf", "hybrid")
+            and run is [r for r in runs if r.group == run.group][-1] else None)
+        if fig:
+            w("| ↳ *thesis: %s* |%s" % (fig, " |" * (len(head) - 1)))
+    w("")
+    if not slats:
+        w("## Near the airfoil")
+        w("")
+        w("The same statistics for the %d cells whose centre is within %g of "
+          "the airfoil's walls." % (runs[0].rows[0]["near:cells"] if runs[0].rows
+                                    else 0, conf["distance"]))
+        w("")
+        w("| setting | " + " | ".join("%s°" % ls.fmt_angle(a) for a in angles)
+          + " | critical angle [°] |")
+        w("|---|" + "---|" * len(angles) + "---|")
+        for run in runs:
+            if run.status == "ok" and run.rows:
+                w("| %s | %s | %s |" % (
+                    run.label, " | ".join(ls.fmt_cell(run.at(a, "near:"))
+                                          for a in angles), ls.critical_text(run, cap)))
+        w("")
+    w("## Notes")
+    w("")
+    w("- Each run: `moveDynamicMesh` on its own copy of the mesh (made once by "
+      "the tutorials' `airfoilFunctions`: airfoil.py, gmsh, gmshToFoam, "
+      "changeDictionary, checkMesh), with the `meshQualityMetrics` function "
+      "object measuring every step against the initial mesh and ending the "
+      "run at the first invalid cell (`stopAtInverted`). `maxConditionNumber "
+      "1e13` as in the tutorials.")
+    w("- First invalid cells: each stopped run restarted from its last written "
+      "time to its first invalid step without `stopAtInverted`; the cells the "
+      "function object gives f_ss = 0 there (valid cells never get 0) are "
+      "located: how many, the one nearest a wall (its centre, the wall, the "
+      "distance) and the largest distance of one from the airfoil.")
+    w("- The hybrid rows marked *hybridBlend thesis* use the thesis's blend, set "
+      "explicitly (the library's default is now `gapAware`, the repaired "
+      "blend); rigidMotionRbf (polynomial true, its default) and the gapAware "
+      "hybrid are not in the thesis.")
+    w("- displacementLaplacian: OpenFOAM's own solver with three diffusivities "
+      "(the tutorial's `dynamicMeshDict.laplacian` has the first), the "
+      "elements' motion as `solidBodyMotionDisplacement` (the tutorials' "
+      "`Allrun -laplacian`).")
+    w("- The thesis's mesh is not available: its figures compare rankings, "
+      "not values. This mesh's initial minimum f_ss: %s." % ls.initial_min(runs))
+    w("- Picture (`doc/%sStudy.png`): the mesh around the airfoil coloured by "
+      "f_ss, %s." % (case, " and ".join(
+          r.label for r in runs if r.id in conf["picture"])))
+    w("- The study took %d s (%d runs)." % (seconds, len(runs)))
+    w("")
+    with open(path, "w") as f:
+        f.write("\n".join(out))
+
+
+# --------------------------------------------------------------------------
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("case", choices=sorted(CASES))
+    p.add_argument("--mesh-scale", type=float, default=3)
+    p.add_argument("--cap", type=int)
+    p.add_argument("--quick", "-quick", action="store_true")
+    p.add_argument("--only", default="", help="comma-separated setting ids")
+    args = p.parse_args()
+    t_start = time.time()
+
+    case, conf = args.case, CASES[args.case]
+    case_dir = os.path.join(TUTORIALS, case)
+    study = os.path.join(case_dir, "study")
+    cases = os.path.join(study, "cases")
+    results = os.path.join(study, "results")
+    cap = args.cap or (40 if args.quick and case == "slatsAndFlaps" else
+                       30 if args.quick else conf["cap"])
+    for d in (cases, results):
+        shutil.rmtree(d, ignore_errors=True)
+        os.makedirs(d)
+
+    mesh_case = os.path.join(cases, "mesh")
+    print("Mesh: airfoilMesh, meshScale %g, in %s" % (args.mesh_scale, mesh_case))
+    make_mesh(case_dir, mesh_case, args.mesh_scale)
+    mesh = ls.Mesh2D(mesh_case, bodies=WALLS)
+    moving = WALLS if case == "fourElementAirfoil" else ("slat", "flap1", "flap2")
+
+    todo = settings(case)
+    if args.quick:
+        todo = [s for s in todo if s[0] in QUICK or s[0] == "laplacian-1"]
+    if args.only:
+        todo = [s for s in todo if s[0] in args.only.split(",")]
+    runs, locs = [], {}
+    for sid, group, label, coeffs in todo:
+        d = os.path.join(cases, sid)
+        new_case(mesh_case, d, cap, conf["write"], conf)
+        if isinstance(coeffs, str):
+            set_laplacian(d, coeffs.split(":", 1)[1], moving)
+        else:
+            set_coeffs(d, coeffs)
+        status, secs = run_case(d)
+        run = ls.Run(study, [sid, group, label, sid, status, sid, ""])
+        note = ls.critical_text(run, cap)
+        if status == "ok" and run.rows:
+            loc = locate_invalid(d, run, mesh)
+            if loc:
+                locs[sid] = loc
+                note += "; first invalid at %d: %s" % (loc["step"], where_text(loc))
+        # keep the pictures' times and the first invalid step only
+        keep = {ls.fmt_angle(a) for a in conf["picture_angles"]} \
+            if sid in conf["picture"] else set()
+        if sid in locs:
+            keep.add(ls.fmt_angle(locs[sid]["step"]))
+        for t, name in written_times(d):
+            if t > 0 and name not in keep:
+                shutil.rmtree(os.path.join(d, name))
+        print("  %-72s %s (%.1f s)" % (label, note, secs), flush=True)
+        runs.append(run)
+
+    table = os.path.join(results, "table.md")
+    write_table(table, case, runs, locs, conf, cap, mesh, args.mesh_scale,
+                args.quick, time.time() - t_start)
+    picture = os.path.join(results, "fss.png")
+    by_id = {r.id: r for r in runs}
+    angle_text = (lambda a: "step %s" % ls.fmt_angle(a)) \
+        if case == "slatsAndFlaps" else None
+    ls.plot_fields(picture, by_id, list(conf["picture"]),
+                   [a for a in conf["picture_angles"] if a <= cap], mesh,
+                   conf["window"], centre=conf["centre"], subject="the airfoil",
+                   angle_text=angle_text)
+    ls.plot_quality(os.path.join(results, "quality_vs_angle.png"), runs, cap)
+    if not args.quick and not args.only and args.mesh_scale == 3 \
+            and os.path.isdir(os.path.join(TUTORIALS, "..", "src")):
+        doc = os.path.join(TUTORIALS, "..", "doc")
+        shutil.copyfile(table, os.path.join(doc, "%sStudy.md" % case))
+        shutil.copyfile(picture, os.path.join(doc, "%sStudy.png" % case))
+        print("Copied to doc/%sStudy.md and doc/%sStudy.png" % (case, case))
+    print(open(table).read())
+
+
+if __name__ == "__main__":
+    main()
