@@ -486,6 +486,19 @@ TEST(BoundarySurface, MergedPiecesGiveTheUnsplitNormalsAndMotions)
 }
 
 
+namespace
+{
+
+//- The faces of two pieces of one triangle each: (0 1 2) in both
+std::vector<FaceList> twoTriangleFaces()
+{
+    const int tri[3] = {0, 1, 2};
+    return std::vector<FaceList>(2, FaceList(1, Face(tri, tri + 3)));
+}
+
+} // End anonymous namespace
+
+
 TEST(BoundarySurface, MergeTolerance)
 {
     // Two triangles sharing an edge, given as separate pieces whose copies
@@ -493,9 +506,7 @@ TEST(BoundarySurface, MergeTolerance)
     std::vector<rbfq::PointArray> pieces(2, rbfq::PointArray(3, 3));
     pieces[0] << 0, 0, 0,  1, 0, 0,  0, 1, 0;
     pieces[1] << 1 + 1e-10, 0, 0,  1, 1, 0,  0, 1 - 1e-10, 0;
-    std::vector<FaceList> faces(2, FaceList(1, Face(3)));
-    faces[0][0][0] = 0; faces[0][0][1] = 1; faces[0][0][2] = 2;
-    faces[1][0][0] = 0; faces[1][0][1] = 1; faces[1][0][2] = 2;
+    const std::vector<FaceList> faces(twoTriangleFaces());
 
     std::vector<std::vector<int>> map;
     const rbfq::BoundarySurface s =
@@ -521,6 +532,40 @@ TEST(BoundarySurface, MergeTolerance)
         rbfq::BoundarySurface::merged(pieces, faces, -1, map),
         rbfq::InputError
     );
+}
+
+
+TEST(BoundarySurface, MergedPositionsTakeTheSmallestOfDisagreeingCopies)
+{
+    // Two triangles sharing an edge, given as separate pieces.  Their
+    // deformed copies of the shared points disagree (round-off of two
+    // processors): the merged position is the lexicographically smallest
+    // copy, whichever piece it comes from and in whatever order the pieces
+    // are given
+    std::vector<rbfq::PointArray> pieces(2, rbfq::PointArray(3, 3));
+    pieces[0] << 0, 0, 0,  1, 0, 0,  0, 1, 0;
+    pieces[1] << 1, 0, 0,  1, 1, 0,  0, 1, 0;
+    const std::vector<FaceList> faces(twoTriangleFaces());
+    std::vector<std::vector<int>> map;
+    const rbfq::BoundarySurface s =
+        rbfq::BoundarySurface::merged(pieces, faces, 1e-12, map);
+    ASSERT_EQ(s.size(), 4);
+
+    std::vector<rbfq::PointArray> deformed(pieces);
+    deformed[0].row(1) << 2 + 1e-12, 0.5, 0;   // (1, 0, 0): piece 1 smaller
+    deformed[1].row(0) << 2, 0.5 + 1e-12, 0;
+    deformed[0].row(2) << 0.25, 3, 1e-12;      // (0, 1, 0): piece 0 smaller
+    deformed[1].row(2) << 0.25, 3, 2e-12;
+    const rbfq::PointArray xd =
+        rbfq::BoundarySurface::mergedPositions(deformed, map, s.size());
+    EXPECT_EQ(xd.row(map[0][1]), deformed[1].row(0));
+    EXPECT_EQ(xd.row(map[0][2]), deformed[0].row(2));
+    EXPECT_EQ(xd.row(map[0][0]), deformed[0].row(0));
+    EXPECT_EQ(xd.row(map[1][1]), deformed[1].row(1));
+
+    const std::vector<rbfq::PointArray> rd(deformed.rbegin(), deformed.rend());
+    const std::vector<std::vector<int>> rmap(map.rbegin(), map.rend());
+    EXPECT_EQ(rbfq::BoundarySurface::mergedPositions(rd, rmap, s.size()), xd);
 }
 
 

@@ -5,8 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <random>
+#include <vector>
 
 namespace
 {
@@ -207,6 +210,86 @@ TEST(HybridBlend, GeneralBlendAgainstDirectFormula)
         const rbfq::Vec3 expected = wi*dq + (1 - wi)*rbf.row(i).transpose();
         EXPECT_NEAR((disp.row(i).transpose() - expected).norm(), 0, 1e-12);
     }
+}
+
+
+TEST(HybridBlend, GapFactorKnownValues)
+{
+    // g(s) = (1 - s)^2 (1 + 2 s), s clipped to [0, 1]
+    EXPECT_EQ(rbfq::HybridBlend::gapFactorOf(0), 1.0);
+    EXPECT_EQ(rbfq::HybridBlend::gapFactorOf(1), 0.0);
+    EXPECT_NEAR(rbfq::HybridBlend::gapFactorOf(0.5), 0.5, 1e-15);
+    EXPECT_NEAR(rbfq::HybridBlend::gapFactorOf(0.25), 0.84375, 1e-15);
+    EXPECT_EQ(rbfq::HybridBlend::gapFactorOf(-1), 1.0);
+    EXPECT_EQ(rbfq::HybridBlend::gapFactorOf(2), 0.0);
+}
+
+
+TEST(HybridBlend, GapAwareBlendAgainstBruteForce)
+{
+    // Boundary points of two moving bodies (0, 1) and a fixed wall (-1);
+    // for every point, by brute force: d1 to the closest boundary point,
+    // d2 to the closest one of any other label, w = w(d1) g(d1/d2), and
+    // w = 0 where the closest point is on the fixed wall (the RBF alone)
+    const rbfq::PointArray b = randomCloud(90, -1, 1, 21);
+    std::vector<int> bodies(90);
+    for (int j = 0; j < 90; ++j)
+    {
+        bodies[j] = j % 3 - 1;
+    }
+    const rbfq::PointArray x = randomCloud(300, -1.5, 1.5, 22);
+    const std::vector<rbfq::RigidMotion> m = randomMotions(90, 23);
+    const rbfq::PointArray rbf = randomCloud(300, -1, 1, 24);
+
+    rbfq::HybridBlend blend(b, x, bodies);
+    const std::unique_ptr<rbfq::Weight> w =
+        rbfq::Weight::New("Gaussian", rbfq::WeightParameters(2));
+    blend.setWeight(*w);
+    rbfq::PointArray disp;
+    blend.apply(m, rbf, disp);
+
+    int onWall = 0, between = 0;
+    for (int i = 0; i < x.rows(); ++i)
+    {
+        const rbfq::Vec3 x0 = x.row(i).transpose();
+        int c = -1;
+        double d1 = 1e300;
+        for (int j = 0; j < b.rows(); ++j)
+        {
+            const double d = (b.row(j).transpose() - x0).norm();
+            if (d < d1) { d1 = d; c = j; }
+        }
+        double d2 = 1e300;
+        for (int j = 0; j < b.rows(); ++j)
+        {
+            if (bodies[j] != bodies[c])
+            {
+                d2 = std::min(d2, (b.row(j).transpose() - x0).norm());
+            }
+        }
+        double wi = 0;
+        if (bodies[c] >= 0)
+        {
+            const double s = d1/d2;
+            wi = std::exp(-4*d1*d1)*(1 - s)*(1 - s)*(1 + 2*s);
+            between += wi > 0.05;
+        }
+        else
+        {
+            ++onWall;
+        }
+        ASSERT_EQ(blend.closest(i), c);
+        EXPECT_NEAR(blend.weight(i), wi, 1e-13) << i;
+        const rbfq::Vec3 expected =
+            wi*m[c].displacement(x0) + (1 - wi)*rbf.row(i).transpose();
+        EXPECT_NEAR((disp.row(i).transpose() - expected).norm(), 0, 1e-12);
+        if (bodies[c] < 0)
+        {
+            EXPECT_EQ(disp.row(i), rbf.row(i));
+        }
+    }
+    EXPECT_GT(onWall, 50);
+    EXPECT_GT(between, 50);
 }
 
 

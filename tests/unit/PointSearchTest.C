@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
+#include <vector>
 
 namespace
 {
@@ -85,12 +87,64 @@ TEST(PointSearch, RadiusAgreesWithBruteForce)
 
 TEST(PointSearch, TieGoesToLowerIndex)
 {
-    rbfq::PointArray cloud(3, 3);
-    cloud << 1, 0, 0,
-             -1, 0, 0,
-             0, 5, 0;
+    // A lattice with its points numbered at random, queried at the middle
+    // of every edge: two points exactly equidistant (0.5, exact in floating
+    // point), the others at least 1.1 away.  The tree finds the two in an
+    // order of its own; the answer must be the lower index, as a brute-force
+    // search that keeps the first of equal distances gives it.
+    const int n = 6;
+    std::vector<int> label(n*n*n);
+    for (std::size_t i = 0; i < label.size(); ++i)
+    {
+        label[i] = static_cast<int>(i);
+    }
+    std::mt19937 gen(5);
+    std::shuffle(label.begin(), label.end(), gen);
+    rbfq::PointArray cloud(n*n*n, 3);
+    for (int i = 0; i < n; ++i)
+    {
+        for (int j = 0; j < n; ++j)
+        {
+            for (int k = 0; k < n; ++k)
+            {
+                cloud.row(label[(i*n + j)*n + k]) << i, j, k;
+            }
+        }
+    }
     const rbfq::PointSearch search(cloud);
-    EXPECT_EQ(search.nearest(rbfq::Vec3(0, 0, 0)).first, 0);
+
+    int queries = 0, higherFirst = 0;
+    for (int q = 0; q < cloud.rows(); ++q)
+    {
+        for (int d = 0; d < 3; ++d)
+        {
+            rbfq::Vec3 x = cloud.row(q).transpose();
+            if (x[d] == n - 1)
+            {
+                continue;
+            }
+            x[d] += 0.5;
+            int best = -1;
+            double bestD2 = 1e300;
+            for (int i = 0; i < cloud.rows(); ++i)
+            {
+                const double d2 = (cloud.row(i).transpose() - x).squaredNorm();
+                if (d2 < bestD2) { bestD2 = d2; best = i; }
+            }
+            const rbfq::PointSearch::Hit hit = search.nearest(x);
+            EXPECT_EQ(hit.first, best) << "query " << x.transpose();
+            EXPECT_EQ(hit.second, 0.5);
+            ++queries;
+            // is the lower index the upper point of the edge?
+            rbfq::Vec3 y = x;
+            y[d] += 0.5;
+            higherFirst += (cloud.row(best).transpose() - y).norm() == 0;
+        }
+    }
+    EXPECT_EQ(queries, 3*n*n*(n - 1));
+    // both occur: the numbering is not the lattice's order
+    EXPECT_GT(higherFirst, 0);
+    EXPECT_LT(higherFirst, queries);
 }
 
 

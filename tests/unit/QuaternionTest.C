@@ -1,5 +1,5 @@
-// Unit tests: quaternion algebra (Eigen::Quaterniond as used by the core),
-// rbfq::RigidMotion and the normal alignment rbfq::alignNormals and
+// Unit tests: rbfq::RigidMotion (against a quaternion product written out
+// by hand and known values) and the normal alignment rbfq::alignNormals and
 // rbfq::alignTangentEdges
 
 #include "RigidMotion.H"
@@ -67,64 +67,28 @@ rbfq::Vec3 randomVec(std::mt19937& gen)
 } // End anonymous namespace
 
 
-TEST(Quaternion, HamiltonProductMatchesHandExpansion)
-{
-    std::mt19937 gen(11);
-    std::normal_distribution<double> g(0, 2);
-    for (int k = 0; k < 50; ++k)
-    {
-        // Not unit on purpose: the product is bilinear
-        const Eigen::Quaterniond a(g(gen), g(gen), g(gen), g(gen));
-        const Eigen::Quaterniond b(g(gen), g(gen), g(gen), g(gen));
-        const Eigen::Quaterniond e = a*b;
-        const Eigen::Quaterniond h = handProduct(a, b);
-        EXPECT_NEAR((e.coeffs() - h.coeffs()).norm(), 0, 1e-12);
-    }
-    // i j = k, j i = -k
-    const Eigen::Quaterniond i(0, 1, 0, 0), j(0, 0, 1, 0);
-    EXPECT_EQ((i*j).coeffs(), Eigen::Quaterniond(0, 0, 0, 1).coeffs());
-    EXPECT_EQ((j*i).coeffs(), Eigen::Quaterniond(0, 0, 0, -1).coeffs());
-}
-
-
-TEST(Quaternion, ConjugateAndNorm)
-{
-    std::mt19937 gen(12);
-    std::normal_distribution<double> g(0, 2);
-    for (int k = 0; k < 50; ++k)
-    {
-        const Eigen::Quaterniond a(g(gen), g(gen), g(gen), g(gen));
-        const Eigen::Quaterniond c = a.conjugate();
-        EXPECT_EQ(c.w(), a.w());
-        EXPECT_EQ(c.vec(), -a.vec());
-        const Eigen::Quaterniond p = handProduct(a, c);
-        EXPECT_NEAR(p.w(), a.squaredNorm(), 1e-12*a.squaredNorm());
-        EXPECT_NEAR(p.vec().norm(), 0, 1e-12*a.squaredNorm());
-    }
-}
-
-
-TEST(Quaternion, SandwichAgreesWithRotationMatrix)
-{
-    std::mt19937 gen(13);
-    for (int k = 0; k < 100; ++k)
-    {
-        const Eigen::Quaterniond q = randomUnit(gen);
-        const rbfq::Vec3 p = randomVec(gen);
-        const rbfq::Vec3 s = sandwich(q, p);
-        EXPECT_NEAR((s - q.toRotationMatrix()*p).norm(), 0, 1e-13);
-        EXPECT_NEAR((s - q*p).norm(), 0, 1e-13);
-        EXPECT_NEAR(s.norm(), p.norm(), 1e-13);
-    }
-}
-
-
 TEST(RigidMotion, IdentityApplyAndDisplacement)
 {
     const rbfq::RigidMotion id = rbfq::RigidMotion::identity();
     const rbfq::Vec3 x(1.5, -2, 0.25);
     EXPECT_EQ(id.apply(x), x);
     EXPECT_EQ(id.displacement(x), rbfq::Vec3::Zero());
+
+    // Known values: a quarter turn about z, then T; the quaternion is
+    // normalized first (given here with length 2)
+    const rbfq::RigidMotion quarter
+    (
+        Eigen::Quaterniond(std::sqrt(2.0), 0, 0, std::sqrt(2.0)),
+        rbfq::Vec3(1, 2, 3)
+    );
+    EXPECT_NEAR((quarter.apply(rbfq::Vec3(1, 0, 0)) - rbfq::Vec3(1, 3, 3)).norm(), 0, 1e-15);
+    EXPECT_NEAR((quarter.apply(rbfq::Vec3(0, 1, 5)) - rbfq::Vec3(0, 2, 8)).norm(), 0, 1e-15);
+    EXPECT_NEAR
+    (
+        (quarter.displacement(rbfq::Vec3(2, 0, 0)) - rbfq::Vec3(-1, 4, 3)).norm(),
+        0,
+        1e-15
+    );
 
     std::mt19937 gen(14);
     for (int k = 0; k < 50; ++k)

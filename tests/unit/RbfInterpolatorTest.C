@@ -6,8 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace
@@ -287,18 +289,224 @@ TEST(RbfInterpolator, IllConditionedSystemIsRefusedWithRemedies)
     EXPECT_NO_THROW(rbf.fit(d));
     EXPECT_GT(rbf.fitResidual(), 1e-10);
     EXPECT_LT(rbf.fitResidual(), 1);
+}
 
-    // Raising maxConditionNumber is the other knowing choice
-    opt.regularization = 0;
+
+TEST(RbfInterpolator, UntrustworthyFitIsRefusedAndThePreviousFitKept)
+{
+    // Raising maxConditionNumber lets a hopeless system through: the LU
+    // factorization of inverseQuadratic with shapeParameter 1e-3 on 300
+    // centres succeeds (condition estimate about 1e20), but no solve in
+    // double precision fits random values with it (relative residual about
+    // 1e5, iterative refinement cannot help beyond 1e16).  fit() must refuse
+    // them with NumericalError, not return garbage, and keep the last fit.
+    const rbfq::PointArray c = randomCloud(300, 51);
+    rbfq::RbfOptions opt;
+    opt.solver = rbfq::RbfOptions::indefinite;
     opt.maxConditionNumber = 1e300;
+    rbfq::RbfInterpolator rbf(c, kernel("inverseQuadratic", 1e-3), opt);
+    EXPECT_GT(rbf.conditionEstimate(), 1e17);
+
+    // The last fit: zero values (fitted exactly, by zero weights)
+    rbf.fit(rbfq::PointArray::Zero(300, 3));
+    rbfq::PointArray before;
+    rbf.evaluate(c, before);
+    EXPECT_EQ(before, rbfq::PointArray::Zero(300, 3));
+
+    const rbfq::PointArray d = randomCloud(300, 54, -1, 1);
     try
     {
-        rbfq::RbfInterpolator r2(c, kernel("inverseQuadratic", 1e-3), opt);
-        r2.fit(d);    // may or may not be trusted, but never garbage
-        EXPECT_LT(r2.fitResidual(), 1e-6);
+        rbf.fit(d);
+        FAIL() << "garbage accepted";
     }
-    catch (const rbfq::NumericalError&)
+    catch (const rbfq::NumericalError& e)
+    {
+        const std::string msg = e.what();
+        EXPECT_NE(msg.find("untrustworthy"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("inverseQuadratic"), std::string::npos) << msg;
+    }
+    rbfq::PointArray after;
+    rbf.evaluate(c, after);
+    EXPECT_EQ(after, before);
+    EXPECT_LT(rbf.fitResidual(), 1e-6);
+}
+
+
+TEST(RbfInterpolator, RegularizedFitResidualIsTheMisfitAtTheCentres)
+{
+    // fitResidual() against the misfit measured by evaluating the
+    // interpolant at the centres: with regularization the interpolant
+    // smooths (a misfit well above round-off), without it it is exact
+    const rbfq::PointArray c = randomCloud(200, 55);
+    const rbfq::PointArray d = randomCloud(200, 56, -1, 1);
+    for (const double reg : {0.0, 1e-6, 1e-3})
+    {
+        SCOPED_TRACE(reg);
+        rbfq::RbfOptions opt;
+        opt.regularization = reg;
+        rbfq::RbfInterpolator rbf(c, kernel("Gaussian", 3), opt);
+        rbf.fit(d);
+        rbfq::PointArray out;
+        rbf.evaluate(c, out);
+        const double misfit = (out - d).norm()/d.norm();
+        if (reg > 0)
+        {
+            EXPECT_GT(misfit, 1e-8);
+            EXPECT_NEAR(rbf.fitResidual(), misfit, 1e-6*misfit);
+        }
+        else
+        {
+            EXPECT_LT(misfit, 1e-10);
+            EXPECT_LT(rbf.fitResidual(), 1e-10);
+        }
+    }
+}
+
+
+TEST(RbfInterpolator, NearlyFlatCentresRefuseTheThreeDimensionalPolynomial)
+{
+    // Centres 1e-6 thick in z: P has full rank (its singular values differ
+    // by about 1e-6, within the rank check), but the polynomial's part of
+    // the system, the Schur complement P^T Phi^-1 P, is conditioned about
+    // 1e12, above maxConditionNumber 1e10 (Phi itself about 1e3): refused,
+    // naming the remedy, as the LU of the whole system refuses it; 1e-4
+    // thick is accepted by both, and so is the 2D polynomial
+    const rbfq::PointArray c = randomCloud(200, 61, -1, 1);
+    rbfq::RbfOptions opt;
+    opt.polynomial = true;
+    opt.maxConditionNumber = 1e10;
+    for (const double thickness : {1e-6, 1e-4})
+    {
+        SCOPED_TRACE(thickness);
+        rbfq::PointArray ct(c);
+        ct.col(2) *= thickness;
+        for (const auto solver : {rbfq::RbfOptions::cholesky, rbfq::RbfOptions::indefinite})
+        {
+            opt.solver = solver;
+            opt.polynomialDirections[2] = true;
+            if (thickness < 1e-5)
+            {
+                try
+                {
+                    rbfq::RbfInterpolator rbf(ct, kernel("WendlandC2", 1, 0.3), opt);
+                    FAIL() << "accepted, condition estimate " << rbf.conditionEstimate();
+                }
+                catch (const rbfq::NumericalError& e)
+                {
+                    const std::string msg = e.what();
+                    EXPECT_NE
+                    (
+                        msg.find
+                        (
+                            solver == rbfq::RbfOptions::cholesky
+                          ? "polynomialDirections" : "ill-conditioned"
+                        ),
+                        std::string::npos
+                    ) << msg;
+                }
+            }
+            else
+            {
+                rbfq::RbfInterpolator rbf(ct, kernel("WendlandC2", 1, 0.3), opt);
+                rbf.fit(linearField(ct));
+                rbfq::PointArray out;
+                rbf.evaluate(ct, out);
+                EXPECT_LT(maxRelativeError(out, linearField(ct)), 1e-8);
+            }
+            opt.polynomialDirections[2] = false;
+            EXPECT_NO_THROW(rbfq::RbfInterpolator(ct, kernel("WendlandC2", 1, 0.3), opt));
+        }
+    }
+}
+
+
+namespace
+{
+
+//- A kernel that counts its evaluations (forwarding to a library kernel)
+class CountingKernel
+:
+    public rbfq::Kernel
+{
+    std::unique_ptr<rbfq::Kernel> k_;
+
+public:
+
+    mutable long evaluations;
+
+    explicit CountingKernel(std::unique_ptr<rbfq::Kernel> k)
+    :
+        rbfq::Kernel(k->supportRadius()),
+        k_(std::move(k)),
+        evaluations(0)
     {}
+
+    double value(double r) const override
+    {
+        ++evaluations;
+        return k_->value(r);
+    }
+
+    void values(const double* r, double* phi, int n) const override
+    {
+        evaluations += n;
+        k_->values(r, phi, n);
+    }
+
+    bool compact() const override { return k_->compact(); }
+
+    bool conditionallyPositiveDefinite() const override
+    {
+        return k_->conditionallyPositiveDefinite();
+    }
+
+    std::string name() const override { return k_->name(); }
+
+    std::string parameterName() const override { return k_->parameterName(); }
+
+    double parameter() const override { return k_->parameter(); }
+};
+
+} // End anonymous namespace
+
+
+TEST(RbfInterpolator, FitNeitherReassemblesNorRefactorizes)
+{
+    // The system is assembled and factorized once, in the constructor
+    // (N^2 kernel values); every fit() reuses the factorization: not one
+    // kernel value.  Through the Schur complement, the LU, and without the
+    // polynomial; the fits are still exact.
+    const int n = 80;
+    const rbfq::PointArray c = randomCloud(n, 57);
+    for (const bool poly : {false, true})
+    {
+        for (const auto solver : {rbfq::RbfOptions::cholesky, rbfq::RbfOptions::indefinite})
+        {
+            SCOPED_TRACE(std::string(poly ? "polynomial " : "") + rbfq::RbfOptions::solverName(solver));
+            const std::shared_ptr<CountingKernel> k
+            (
+                new CountingKernel
+                (
+                    rbfq::Kernel::New("WendlandC2", rbfq::KernelParameters(1, 1.5))
+                )
+            );
+            rbfq::RbfOptions opt;
+            opt.polynomial = poly;
+            opt.solver = solver;
+            rbfq::RbfInterpolator rbf(c, k, opt);
+            EXPECT_GE(k->evaluations, long(n)*n);
+            for (unsigned seed = 58; seed < 61; ++seed)
+            {
+                const rbfq::PointArray d = randomCloud(n, seed, -1, 1);
+                const long before = k->evaluations;
+                rbf.fit(d);
+                EXPECT_EQ(k->evaluations, before);
+                rbfq::PointArray out;
+                rbf.evaluate(c, out);
+                EXPECT_LT(maxRelativeError(out, d), 1e-10);
+            }
+        }
+    }
 }
 
 
