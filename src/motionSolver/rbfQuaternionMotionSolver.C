@@ -338,8 +338,14 @@ void Foam::rbfQuaternionMotionSolver::solve()
     ++nSteps_;
     Info<< "rbfQuaternion: step " << nSteps_ << " time "
         << mesh().time().timeName()
-        << ": solve " << sig(timings.fit).c_str()
-        << " s, evaluate " << sig(timings.evaluate).c_str()
+        << ": solve " << sig(timings.fit).c_str() << " s"
+        << (
+               motion_->interpolator().refinements()
+             ? " (" + std::to_string(motion_->interpolator().refinements())
+             + " refinement steps)"
+             : std::string()
+           ).c_str()
+        << ", evaluate " << sig(timings.evaluate).c_str()
         << " s, blend " << sig(timings.blend).c_str()
         << " s, total " << sig(timer.elapsedTime()).c_str()
         << " s, max boundary displacement "

@@ -8,6 +8,7 @@ License
 #include "RbfInterpolator.H"
 #include "DenseCholeskySolver.H"
 #include "DenseIndefiniteSolver.H"
+#include "SparseCholeskySolver.H"
 
 #include <Eigen/SVD>
 
@@ -27,8 +28,10 @@ const double duplicateTolerance = 1e-12;
 //- fit(): a larger relative residual is untrustworthy
 const double residualTolerance = 1e-6;
 
-//- fit(): refine while the relative residual is above this
-const double refineTolerance = 1e-13;
+//- fit(): refine only when the relative residual of the first solve is
+//  above this (far below residualTolerance, far above round-off for any
+//  system the condition limit lets through: one solve per step otherwise)
+const double refineTolerance = 1e-10;
 
 //- fit(): at most this many steps of iterative refinement
 const int maxRefinements = 2;
@@ -64,7 +67,8 @@ rbfq::RbfOptions::RbfOptions()
     solver(automatic),
     regularization(0),
     maxConditionNumber(1e12),
-    evaluation(automaticEvaluation)
+    evaluation(automaticEvaluation),
+    storage(automaticStorage)
 {}
 
 
@@ -335,6 +339,29 @@ void rbfq::RbfInterpolator::factorize()
         useCholesky = false;
     }
 
+    sparse_ =
+        useCholesky
+     && kernel_->compact()
+     && options_.storage != RbfOptions::denseStorage
+     && (
+            options_.storage == RbfOptions::sparseStorage
+         || (
+                n >= treeMinCentres
+             && kernel_->supportRadius() < treeFraction*diagonal_
+            )
+        );
+
+    bool ok = false;
+    if (sparse_)
+    {
+        saddle_ = false;
+        double maxAbs = 0;
+        ok = factorizeSparse(maxAbs);
+        polyAmplitude_ = maxAbs > 0 ? maxAbs : 1;
+        setPolynomial();
+    }
+    else
+    {
     Eigen::MatrixXd phi = assemblePhi();
     const double maxAbs = phi.cwiseAbs().maxCoeff();
     shift_ = options_.regularization*maxAbs;
@@ -343,7 +370,6 @@ void rbfq::RbfInterpolator::factorize()
     polyAmplitude_ = maxAbs > 0 ? maxAbs : 1;
     setPolynomial();
 
-    bool ok = false;
     if (useCholesky)
     {
         saddle_ = false;
@@ -362,6 +388,7 @@ void rbfq::RbfInterpolator::factorize()
         a.bottomRightCorner(m, m).setZero();
         solver_.reset(new DenseIndefiniteSolver());
         ok = solver_->factorize(std::move(a));
+    }
     }
 
     const double rc = solver_->rcond();
@@ -393,6 +420,161 @@ void rbfq::RbfInterpolator::factorize()
               + "): check the centres and polynomialDirections"
             );
         }
+    }
+}
+
+
+bool rbfq::RbfInterpolator::factorizeSparse(double& maxAbs)
+{
+    const int n = nCentres();
+    const double rs = kernel_->supportRadius();
+    std::vector<Eigen::Triplet<double>> triplets;
+    std::vector<PointSearch::Hit> hits;
+    std::vector<double> r, phi;
+    const double zero = 0;
+    double phi0 = 0;
+    kernel_->values(&zero, &phi0, 1);
+    maxAbs = std::abs(phi0);
+    for (int j = 0; j < n; ++j)
+    {
+        search_->withinRadius(centres_.row(j).transpose(), rs, hits);
+        r.clear();
+        std::vector<int> idx;
+        for (const PointSearch::Hit& h : hits)
+        {
+            // each pair once (i >= j), mirrored: exactly symmetric
+            if (h.first > j)
+            {
+                idx.push_back(h.first);
+                r.push_back(h.second);
+            }
+        }
+        phi.resize(r.size());
+        kernel_->values(r.data(), phi.data(), static_cast<int>(r.size()));
+        for (std::size_t k = 0; k < idx.size(); ++k)
+        {
+            if (phi[k] != 0)
+            {
+                triplets.push_back(Eigen::Triplet<double>(idx[k], j, phi[k]));
+                triplets.push_back(Eigen::Triplet<double>(j, idx[k], phi[k]));
+                maxAbs = std::max(maxAbs, std::abs(phi[k]));
+            }
+        }
+        triplets.push_back(Eigen::Triplet<double>(j, j, phi0));
+    }
+    shift_ = options_.regularization*maxAbs;
+    SparseCholeskySolver::SparseMatrix a(n, n);
+    a.setFromTriplets(triplets.begin(), triplets.end());
+    triplets.clear();
+    if (shift_ > 0)
+    {
+        for (int j = 0; j < n; ++j)
+        {
+            a.coeffRef(j, j) += shift_;
+        }
+    }
+    std::unique_ptr<SparseCholeskySolver> s(new SparseCholeskySolver());
+    const bool ok = s->factorizeSparse(std::move(a));
+    solver_.reset(s.release());
+    return ok;
+}
+
+
+void rbfq::RbfInterpolator::setEvaluationPoints(const PointArray& x)
+{
+    evalPoints_ = x;
+    stencilStart_.clear();
+    stencilIndex_.clear();
+    stencilPhi_.clear();
+    if (!useTree_)
+    {
+        return;
+    }
+    const double rs = kernel_->supportRadius();
+    std::vector<PointSearch::Hit> hits;
+    std::vector<double> r, phi;
+    stencilStart_.reserve(x.rows() + 1);
+    stencilStart_.push_back(0);
+    for (Eigen::Index i = 0; i < x.rows(); ++i)
+    {
+        search_->withinRadius(x.row(i).transpose(), rs, hits);
+        r.resize(hits.size());
+        phi.resize(hits.size());
+        for (std::size_t k = 0; k < hits.size(); ++k)
+        {
+            r[k] = hits[k].second;
+        }
+        kernel_->values(r.data(), phi.data(), static_cast<int>(r.size()));
+        for (std::size_t k = 0; k < hits.size(); ++k)
+        {
+            if (phi[k] != 0)
+            {
+                stencilIndex_.push_back(hits[k].first);
+                stencilPhi_.push_back(phi[k]);
+            }
+        }
+        stencilStart_.push_back(static_cast<long>(stencilIndex_.size()));
+    }
+}
+
+
+void rbfq::RbfInterpolator::evaluateAt(Eigen::Index i, double* out) const
+{
+    const int nc = static_cast<int>(weights_.cols());
+    Eigen::Map<Eigen::VectorXd> o(out, nc);
+    const Vec3 x(evalPoints_.row(i).transpose());
+    o.setZero();
+    for (long k = stencilStart_[i]; k < stencilStart_[i + 1]; ++k)
+    {
+        o += stencilPhi_[k]*weights_.row(stencilIndex_[k]).transpose();
+    }
+    if (nPoly_ > 0)
+    {
+        double b[4];
+        polynomialBasis(x, b);
+        for (int k = 0; k < nPoly_; ++k)
+        {
+            o += b[k]*polyCoeffs_.row(k).transpose();
+        }
+    }
+}
+
+
+void rbfq::RbfInterpolator::evaluateAtPoints(RowMatrix& out) const
+{
+    if (stencilStart_.empty())
+    {
+        evaluate(evalPoints_, out);
+        return;
+    }
+    out.resize(evalPoints_.rows(), weights_.cols());
+    for (Eigen::Index i = 0; i < evalPoints_.rows(); ++i)
+    {
+        evaluateAt(i, out.row(i).data());
+    }
+}
+
+
+void rbfq::RbfInterpolator::evaluateAtPoints(PointArray& out) const
+{
+    if (stencilStart_.empty())
+    {
+        evaluate(evalPoints_, out);
+        return;
+    }
+    if (weights_.cols() != 3)
+    {
+        throw InputError
+        (
+            "values",
+            "RbfInterpolator::evaluateAtPoints: the fit has "
+          + std::to_string(weights_.cols()) + " columns, not 3"
+        );
+    }
+    out.resize(evalPoints_.rows(), 3);
+    for (Eigen::Index i = 0; i < evalPoints_.rows(); ++i)
+    {
+        evaluateAt(i, out.row(i).data());
     }
 }
 
@@ -643,9 +825,15 @@ rbfq::RbfInterpolator::RbfInterpolator
     condition_(0),
     search_(),
     useTree_(false),
+    sparse_(false),
+    evalPoints_(),
+    stencilStart_(),
+    stencilIndex_(),
+    stencilPhi_(),
     weights_(),
     polyCoeffs_(),
-    residual_(0)
+    residual_(0),
+    refinements_(0)
 {
     if (!kernel_)
     {
@@ -719,6 +907,7 @@ void rbfq::RbfInterpolator::fitColumns(const Eigen::MatrixXd& values)
     solveSystem(d, g, w, c);
 
     double rel = 0;
+    refinements_ = 0;
     for (int iter = 0; ; ++iter)
     {
         applySystem(w, c, aw, ac);
@@ -736,6 +925,7 @@ void rbfq::RbfInterpolator::fitColumns(const Eigen::MatrixXd& values)
         solveSystem(rw, -ac, dw, dc);
         w += dw;
         c += dc;
+        ++refinements_;
     }
 
     // Misfit at the centres, without the regularization shift

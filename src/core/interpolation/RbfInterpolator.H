@@ -43,8 +43,10 @@ Description
       maxConditionNumber -> NumericalError naming the kernel, its
       parameter, the estimate, the number of centres and the remedies;
     - fit(): the relative residual |Phi W + P c - D| / |D| above 1e-6 ->
-      NumericalError (skipped when regularization > 0).  Up to two steps of
-      iterative refinement are made before judging it.
+      NumericalError (skipped when regularization > 0).  The residual is
+      checked after every solve (one multiplication); only when it is above
+      1e-10 are up to two steps of iterative refinement made before judging
+      it (refinements() tells how many the last fit made).
 
     Regularization: regularization * max_ij |Phi_ij| is added to the
     diagonal of Phi (so the value is relative to the largest entry of Phi,
@@ -54,8 +56,19 @@ Description
     them, more so for larger values): switch it on knowingly, with a small
     value such as 1e-8.  fitResidual() reports the misfit at the centres.
 
-    Evaluation is on the fly: nothing of size (evaluation points) x
-    (centres) is stored.  For a compact kernel whose support radius is less
+    Sparse path: for a positive definite compact kernel whose support radius
+    is less than a fifth of the centres' bounding-box diagonal (and N >= 64;
+    RbfOptions::storage forces either way) Phi holds only the pairs of
+    centres within the support and is factorized by a sparse Cholesky
+    (SparseCholeskySolver); its condition number is estimated by power
+    iterations.  Dense global kernels keep the dense path.
+
+    Evaluation: at points given once to setEvaluationPoints() (the mesh
+    points to move), with a compact kernel and the tree, each point's
+    centres within the support and their kernel values are found once
+    (stencils) and evaluateAtPoints() is then a sparse product per step;
+    otherwise the values are computed on the fly, and nothing of size
+    (evaluation points) x (centres) is stored.  For a compact kernel whose support radius is less
     than a fifth of the centres' bounding-box diagonal (and N >= 64) the
     centres within the support are found with a k-d tree (PointSearch);
     otherwise all centres are looped over with the batched kernel values.
@@ -149,6 +162,17 @@ struct RbfOptions
     //- Evaluation choice
     Evaluation evaluation;
 
+    //- How the matrix is stored (positive definite compact kernels)
+    enum Storage
+    {
+        automaticStorage,   //!< sparse if the support is small
+        denseStorage,       //!< always dense
+        sparseStorage       //!< sparse (compact kernel, Cholesky)
+    };
+
+    //- Storage choice
+    Storage storage;
+
     //- Construct with the defaults: no polynomial (all directions on when
     //  switched on), automatic solver, no regularization, 1e12
     RbfOptions();
@@ -225,6 +249,19 @@ class RbfInterpolator
         //- Evaluate with the tree?
         bool useTree_;
 
+        //- Is the matrix sparse (compact kernel, small support)?
+        bool sparse_;
+
+        //- The points set by setEvaluationPoints
+        PointArray evalPoints_;
+
+        //- Their stencils (with the tree): for point i the centres
+        //  stencilIndex_[stencilStart_[i] .. stencilStart_[i+1]) and the
+        //  kernel values there, computed once
+        std::vector<long> stencilStart_;
+        std::vector<int> stencilIndex_;
+        std::vector<double> stencilPhi_;
+
         //- Weights w_j (N x m, m the columns fitted); zero until fit()
         Eigen::MatrixXd weights_;
 
@@ -233,6 +270,9 @@ class RbfInterpolator
 
         //- Relative misfit at the centres of the last fit
         double residual_;
+
+        //- Steps of iterative refinement the last fit needed
+        int refinements_;
 
 
     // Private Member Functions
@@ -254,6 +294,12 @@ class RbfInterpolator
 
         //- Assemble and factorize the system
         void factorize();
+
+        //- Factorize Phi, sparse: the pairs of centres within the support
+        bool factorizeSparse(double& maxAbs);
+
+        //- The interpolant at evaluation point i into out
+        void evaluateAt(Eigen::Index i, double* out) const;
 
         //- The message for a failed or ill-conditioned factorization
         std::string conditioningMessage(bool failed, double condition) const;
@@ -333,6 +379,24 @@ public:
         //  (x.rows() x m); out is resized
         void evaluate(const PointArray& x, RowMatrix& out) const;
 
+        //- Set the points evaluateAtPoints() evaluates at (e.g. the mesh
+        //  points to move, in their reference positions): with the tree,
+        //  each point's centres within the support and the kernel values
+        //  are found once here, not every step
+        void setEvaluationPoints(const PointArray& x);
+
+        //- The interpolant (three columns) at the evaluation points
+        void evaluateAtPoints(PointArray& out) const;
+
+        //- The interpolant (all columns) at the evaluation points
+        void evaluateAtPoints(RowMatrix& out) const;
+
+        //- Is the matrix stored sparse?
+        bool sparse() const
+        {
+            return sparse_;
+        }
+
         //- Number of columns of the last fit (3 before the first)
         int nColumns() const
         {
@@ -393,6 +457,14 @@ public:
         double fitResidual() const
         {
             return residual_;
+        }
+
+        //- Steps of iterative refinement the last fit() made (0: one
+        //  solve; refinement runs only when the first solve's relative
+        //  residual is above 1e-10)
+        int refinements() const
+        {
+            return refinements_;
         }
 
         //- The weights w_j (N x 3)

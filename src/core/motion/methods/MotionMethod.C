@@ -40,6 +40,8 @@ rbfq::MotionMethod::MotionMethod
     interpolator_(new RbfInterpolator(context.centres, kernel_, options))
 {
     settings_.rbf = options;
+    // The points are the same every step: their stencils once, here
+    interpolator_->setEvaluationPoints(points_);
 }
 
 

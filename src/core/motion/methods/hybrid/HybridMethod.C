@@ -101,7 +101,7 @@ void rbfq::HybridMethod::solve
     interpolator_->fit(centreDisplacements);
     timings.fit = watch.lap();
 
-    interpolator_->evaluate(points_, rbfDisplacement_);
+    interpolator_->evaluateAtPoints(rbfDisplacement_);
     timings.evaluate = watch.lap();
 
     blend_->apply(centreMotions, rbfDisplacement_, displacement);

@@ -43,7 +43,7 @@ void rbfq::RbfMethod::solve
     interpolator_->fit(centreDisplacements);
     timings.fit = watch.lap();
 
-    interpolator_->evaluate(points_, displacement);
+    interpolator_->evaluateAtPoints(displacement);
     timings.evaluate = watch.lap();
     timings.blend = 0;
 }

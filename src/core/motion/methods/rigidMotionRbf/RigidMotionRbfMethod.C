@@ -113,7 +113,7 @@ void rbfq::RigidMotionRbfMethod::solve
         interpolator_->fitColumns(values);
         timings.fit = watch.lap();
 
-        interpolator_->evaluate(points_, field_);
+        interpolator_->evaluateAtPoints(field_);
         timings.evaluate = watch.lap();
 
         double full[stateSize];
