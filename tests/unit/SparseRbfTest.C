@@ -145,3 +145,31 @@ TEST(SparseRbf, OneSolvePerFit)
 }
 
 // ************************************************************************* //
+
+
+TEST(SparseRbf, OneSolvePerFitWithThePolynomial)
+{
+    // Dense Cholesky with the Schur complement of the polynomial: a
+    // well-conditioned fit needs one solve, no refinement (a Schur update
+    // left out would be repaired by refinement: this is what shows it)
+    rbfq::PointArray centres, points;
+    cloud(200, centres, points);
+    rbfq::RbfOptions o;
+    o.polynomial = true;
+    o.storage = rbfq::RbfOptions::denseStorage;
+    rbfq::RbfInterpolator rbf(centres, wendland(4), o);
+    rbfq::PointArray values(centres.rows(), 3);
+    for (int i = 0; i < centres.rows(); ++i)
+    {
+        const rbfq::Vec3 c(centres.row(i).transpose());
+        values.row(i) << 1 + c[0], c[1]*c[1], std::sin(c[2]);
+    }
+    rbf.fit(values);
+    EXPECT_EQ(rbf.refinements(), 0);
+    EXPECT_LT(rbf.fitResidual(), 1e-10);
+    // the polynomial side conditions: sum w = 0, sum w c = 0
+    const Eigen::MatrixXd& w = rbf.weights();
+    EXPECT_LT(w.colwise().sum().cwiseAbs().maxCoeff(), 1e-9*w.cwiseAbs().maxCoeff()*centres.rows());
+    const Eigen::MatrixXd wc = w.transpose()*Eigen::MatrixXd(centres);
+    EXPECT_LT(wc.cwiseAbs().maxCoeff(), 1e-9*w.cwiseAbs().maxCoeff()*centres.rows()*5);
+}

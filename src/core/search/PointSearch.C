@@ -113,9 +113,25 @@ rbfq::PointSearch::Hit rbfq::PointSearch::nearest(const Vec3& x) const
     tree_->tree.findNeighbors(result, q, SearchParams());
 
     std::size_t best = idx[0];
-    if (k == 2 && d2[1] == d2[0] && idx[1] < idx[0])
+    if (k == 2 && d2[1] == d2[0])
     {
-        best = idx[1];
+        // A tie (of two or more: the 2-nearest search keeps only two):
+        // all points at exactly that distance, the lowest index wins
+        RadiusMatches matches;
+        SearchParams params;
+        params.sorted = false;
+        tree_->tree.radiusSearch(q, d2[0], matches, params);
+        for (const auto& m : matches)
+        {
+            if (matchDistSqr(m) == d2[0] && matchIndex(m) < best)
+            {
+                best = matchIndex(m);
+            }
+        }
+        if (idx[1] < best)
+        {
+            best = idx[1];
+        }
     }
     return Hit(static_cast<int>(best), std::sqrt(d2[0]));
 }
