@@ -52,19 +52,13 @@ fi
 
 PYTHONPATH="$RBFQ_TOP/tests/integration" /usr/bin/python3 - "$serial" "$parallel" <<'PYEOF' && pass "body rigidly rotated; parallel equals serial" || fail "point checks"
 import math, re, sys
-from foamPoints import read_points, max_difference, max_norm
+from foamPoints import read_points, max_difference, max_norm, rotated
 s0 = read_points(sys.argv[1] + '/constant/polyMesh/points')
 s = read_points(sys.argv[1] + '/10/polyMesh/points')
 p = read_points(sys.argv[2] + '/10/polyMesh/points')
-# Rotation about axis (1 2 3) by 20 degrees through (0.2 0.1 0)
-n = [c/math.sqrt(14) for c in (1, 2, 3)]
-a = math.radians(20); c, si = math.cos(a), math.sin(a)
-o = (0.2, 0.1, 0)
 def rot(x):
-    v = [x[i] - o[i] for i in range(3)]
-    d = sum(n[i]*v[i] for i in range(3))
-    cr = (n[1]*v[2] - n[2]*v[1], n[2]*v[0] - n[0]*v[2], n[0]*v[1] - n[1]*v[0])
-    return tuple(o[i] + v[i]*c + cr[i]*si + n[i]*d*(1 - c) for i in range(3))
+    # about axis (1 2 3) by 20 degrees through (0.2 0.1 0)
+    return rotated(x, (1, 2, 3), 20, (0.2, 0.1, 0))
 onBody = [i for i, x in enumerate(s0)
           if abs(x[0]) <= 1 + 1e-9 and abs(x[1]) <= 0.5 + 1e-9 and abs(x[2]) <= 0.3 + 1e-9]
 err = max(max(abs(u - v) for u, v in zip(rot(s0[i]), s[i])) for i in onBody)

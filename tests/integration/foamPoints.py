@@ -37,3 +37,17 @@ def patch_points(case, name):
     f = f[re.search(r'\n(\d+)\s*\n\(', f).end():]
     faces = re.findall(r'\d+\(([\d ]+)\)', f)
     return sorted({int(i) for face in faces[s:s + n] for i in face.split()})
+
+
+def rotated(x, axis, degrees, origin):
+    """x turned by degrees about the line through origin along axis
+    (Rodrigues' formula)."""
+    norm = math.sqrt(sum(c*c for c in axis))
+    n = [c/norm for c in axis]
+    a = math.radians(degrees)
+    c, s = math.cos(a), math.sin(a)
+    v = [x[i] - origin[i] for i in range(3)]
+    d = sum(n[i]*v[i] for i in range(3))
+    cr = (n[1]*v[2] - n[2]*v[1], n[2]*v[0] - n[0]*v[2], n[0]*v[1] - n[1]*v[0])
+    return tuple(origin[i] + v[i]*c + cr[i]*s + n[i]*d*(1 - c)
+                 for i in range(3))

@@ -40,15 +40,11 @@ checkCase()
 {
     PYTHONPATH="$RBFQ_TOP/tests/integration" /usr/bin/python3 - "$1" <<'PYEOF'
 import math, sys
-from foamPoints import read_points
+from foamPoints import read_points, rotated
 s0 = read_points(sys.argv[1] + '/constant/polyMesh/points')
 s = read_points(sys.argv[1] + '/10/polyMesh/points')
-a = math.radians(20); c, si = math.cos(a), math.sin(a)
-o = (0.2, 0, 0)
 def rot(x):
-    # about (0 1 0): x' = c x + s z, z' = -s x + c z (relative to o)
-    v = [x[i] - o[i] for i in range(3)]
-    return (o[0] + c*v[0] + si*v[2], x[1], o[2] - si*v[0] + c*v[2])
+    return rotated(x, (0, 1, 0), 20, (0.2, 0, 0))
 onPlane = [i for i, x in enumerate(s0) if abs(x[1]) < 1e-12]
 onBody = [i for i, x in enumerate(s0)
           if abs(x[0]) <= 1 + 1e-9 and 0 <= x[1] <= 0.5 + 1e-9 and abs(x[2]) <= 0.3 + 1e-9]

@@ -172,17 +172,11 @@ PYTHONPATH="$RBFQ_TOP/tests/integration" /usr/bin/python3 - \
     && pass "box: body rigidly rotated in serial and parallel; parallel equals serial" \
     || fail "box: point checks"
 import math, sys
-from foamPoints import read_points, max_difference, max_norm
+from foamPoints import read_points, max_difference, max_norm, rotated
 x0 = read_points(sys.argv[1] + '/constant/polyMesh/points')
-# Rotation about axis (1 2 3) by 20 degrees through (0.2 0.1 0)
-n = [c/math.sqrt(14) for c in (1, 2, 3)]
-a = math.radians(20); c, si = math.cos(a), math.sin(a)
-o = (0.2, 0.1, 0)
 def rot(x):
-    v = [x[i] - o[i] for i in range(3)]
-    d = sum(n[i]*v[i] for i in range(3))
-    cr = (n[1]*v[2] - n[2]*v[1], n[2]*v[0] - n[0]*v[2], n[0]*v[1] - n[1]*v[0])
-    return tuple(o[i] + v[i]*c + cr[i]*si + n[i]*d*(1 - c) for i in range(3))
+    # about axis (1 2 3) by 20 degrees through (0.2 0.1 0)
+    return rotated(x, (1, 2, 3), 20, (0.2, 0.1, 0))
 onBody = [i for i, x in enumerate(x0)
           if abs(x[0]) <= 1 + 1e-9 and abs(x[1]) <= 0.5 + 1e-9 and abs(x[2]) <= 0.3 + 1e-9]
 ok = len(onBody) > 50
