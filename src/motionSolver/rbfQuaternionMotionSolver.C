@@ -119,10 +119,11 @@ void Foam::rbfQuaternionMotionSolver::solve()
     scalar maxBoundaryDisp = 0;
     forAll(movingPatchIDs_, m)
     {
-        localPatchDisp[m] = patchDisplacement(m);
-
+        bool finite = true;
         if (patchMotions_.set(m))
         {
+            localPatchDisp[m] = patchDisplacement(m);
+
             // A solid-body motion moves the gathered surface directly
             const tmp<pointField> tsp
             (
@@ -136,6 +137,19 @@ void Foam::rbfQuaternionMotionSolver::solve()
         }
         else
         {
+            // The condition's own values, not the internal field: at a
+            // point the patch shares with another patch the internal field
+            // holds the value of whichever patch OpenFOAM evaluated last
+            // (the order of constant/polyMesh/boundary), so a static patch
+            // after this one would hold the shared points fixed
+            localPatchDisp[m] = static_cast<const vectorField&>
+            (
+                refCast<const valuePointPatchVectorField>
+                (
+                    pointDisplacement_.boundaryField()[movingPatchIDs_[m]]
+                )
+            );
+
             // A condition's values are local: gather them
             List<pointField> procDisp(nProcs);
             procDisp[myProc] = localPatchDisp[m];
@@ -147,12 +161,24 @@ void Foam::rbfQuaternionMotionSolver::solve()
             {
                 pieces.push_back(rbfqConvert::toArray(procDisp[proci]));
             }
-            surfaceDisp[m] = rbfq::BoundarySurface::mergedPositions
-            (
-                pieces, pieceToMerged_[m], surfaces_[m].size()
-            );
+            // Every processor's values are checked, not the merged ones: a
+            // NaN on one processor's copy of a point another processor has
+            // too would be lost in the merge (and comparing it there would
+            // trip OpenFOAM's floating-point trap).  isFinite() classifies;
+            // allFinite() computes x - x, which traps on an infinite value
+            for (const rbfq::PointArray& piece : pieces)
+            {
+                finite = finite && piece.array().isFinite().all();
+            }
+            if (finite)
+            {
+                surfaceDisp[m] = rbfq::BoundarySurface::mergedPositions
+                (
+                    pieces, pieceToMerged_[m], surfaces_[m].size()
+                );
+            }
         }
-        if (!surfaceDisp[m].allFinite())
+        if (!finite || !surfaceDisp[m].array().isFinite().all())
         {
             FatalErrorInFunction
                 << "rbfQuaternion: at time " << mesh().time().timeName()
