@@ -362,13 +362,22 @@ void Foam::rbfQuaternionMotionSolver::solve()
     }
 
     ++nSteps_;
+    const rbfq::RbfInterpolator* rbf = motion_->interpolation().interpolator();
+    const int refinements = rbf ? rbf->refinements() : 0;
+    if (!motion_->interpolation().lastEvent().empty())
+    {
+        Info<< "rbfQuaternion: data reduction at time "
+            << mesh().time().timeName() << ": "
+            << motion_->interpolation().lastEvent().c_str()
+            << ", condition estimate "
+            << sig(rbf ? rbf->conditionEstimate() : 0, 2).c_str() << endl;
+    }
     Info<< "rbfQuaternion: step " << nSteps_ << " time "
         << mesh().time().timeName()
         << ": solve " << sig(timings.fit).c_str() << " s"
         << (
-               motion_->interpolator().refinements()
-             ? " (" + std::to_string(motion_->interpolator().refinements())
-             + " refinement steps)"
+               refinements
+             ? " (" + std::to_string(refinements) + " refinement steps)"
              : std::string()
            ).c_str()
         << ", evaluate " << sig(timings.evaluate).c_str()

@@ -63,6 +63,24 @@ Description
     other coupled patches, and static patches with slip conditions are
     refused with an error naming the patch.
 
+    Data reduction (thesis section 2.3, after Rendall and Allen): with many
+    boundary points, not every one is a centre.  At the first motion the
+    centres are chosen greedily, in batches of well separated points where
+    the interpolation errs most, until the error at every boundary point is
+    below reductionTolerance times the largest boundary displacement (or
+    twist); when a later step's error passes reselectTolerance, the choice
+    goes on from there (logged).  The error left at the other boundary
+    points is carried into the domain by a correction (modified Shepard
+    weights of the 8 closest boundary points, times a smooth factor that is
+    1 on the walls and 0 beyond correctionRadius), so every wall point
+    still gets exactly its motion.  The chosen centres are written with the
+    time (uniform/rbfQuaternionState), so a restart continues the same
+    motion.  Every processor makes the same choice from the same data; the
+    reduced system is small enough to be held by each.
+
+    Near-coincident boundary points (closer than 1e-3 of the shortest
+    boundary edge at either) are one centre, the moving patch's first.
+
     Computed from the reference mesh (points0) and the current boundary
     motion: repeated steps never accumulate drift.
 
@@ -113,6 +131,13 @@ Usage
         weight        | hybrid weighting function           | word   | hybrid | Gaussian
         weightShapeParameter | shape parameter of the weight | scalar | no | 1
         hybridBlend   | hybrid: gapAware (w falls to 0 where the closest body switches) or thesis | word | no | gapAware
+        reduction     | data reduction: auto, on or off     | word   | no  | auto (on from 2000 boundary points unless the support is small)
+        reductionTolerance | selection stops at this boundary error, relative to the largest boundary value | scalar | no | 1e-3
+        reselectTolerance | selection goes on when a step's error exceeds this | scalar | no | 1e-2
+        minCentres    | centres of the first selection     | label  | no  | 32
+        maxCentres    | most centres the selection takes   | label  | no  | 4000
+        correctionRadius | reach of the wall correction    | scalar | no  | a quarter of the moving patches' extent
+        correctionNeighbours | boundary points per correction stencil | label | no | 8
         checkMotion   | a step that gives an invalid mesh: warn, stop (FatalError, mesh not moved) or none | word | no | warn
     \endtable
 

@@ -25,7 +25,10 @@ void Foam::rbfQuaternionMotionSolver::checkKeywords() const
         "movingPatches", "staticPatches", "method", "kernel",
         "shapeParameter", "supportRadius", "polynomial", "solver",
         "regularization", "maxConditionNumber", "weight",
-        "weightShapeParameter", "hybridBlend", "checkMotion"
+        "weightShapeParameter", "hybridBlend", "checkMotion",
+        "reduction", "reductionTolerance", "reselectTolerance",
+        "minCentres", "maxCentres", "correctionRadius",
+        "correctionNeighbours"
     };
     wordList valid;
     for (const char* k : known)
@@ -351,6 +354,30 @@ Foam::rbfQuaternionMotionSolver::readSettings() const
                 "maxConditionNumber", "maxConditionNumber must be > 1"
             );
         }
+
+        // Data reduction (the radius's default needs the patches: setUp)
+        s.reduction.mode = rbfq::ReductionOptions::modeFromName
+        (
+            d.getOrDefault<word>("reduction", "auto")
+        );
+        s.reduction.tolerance =
+            d.getOrDefault<scalar>("reductionTolerance", 1e-3);
+        s.reduction.reselectTolerance =
+            d.getOrDefault<scalar>("reselectTolerance", 1e-2);
+        s.reduction.minCentres = d.getOrDefault<label>("minCentres", 32);
+        s.reduction.maxCentres = d.getOrDefault<label>("maxCentres", 4000);
+        s.reduction.correctionRadius =
+            d.getOrDefault<scalar>("correctionRadius", 0);
+        if (d.found("correctionRadius") && !(s.reduction.correctionRadius > 0))
+        {
+            throw rbfq::InputError
+            (
+                "correctionRadius", "correctionRadius must be > 0"
+            );
+        }
+        s.reduction.correctionNeighbours =
+            d.getOrDefault<label>("correctionNeighbours", 8);
+        s.reduction.check();
 
         // Hybrid weighting
         s.weight = d.getOrDefault<word>("weight", "Gaussian");

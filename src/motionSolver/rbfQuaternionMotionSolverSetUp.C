@@ -21,7 +21,9 @@ Description
 #include "symmetryPolyPatch.H"
 #include "coupledPolyPatch.H"
 #include "PatchTools.H"
+#include "CentreMerge.H"
 
+#include <functional>
 #include <map>
 
 #include <algorithm>
@@ -93,7 +95,7 @@ void Foam::rbfQuaternionMotionSolver::setUp()
             << exit(FatalError);
     }
 
-    const rbfq::MeshMotion::Settings settings = readSettings();
+    rbfq::MeshMotion::Settings settings = readSettings();
 
     // Scale for merging: the boundary's extent
     boundBox bb(points0(), false);
@@ -139,59 +141,166 @@ void Foam::rbfQuaternionMotionSolver::setUp()
         }
     }
 
-    // Candidate centres: (projected position, rank, source); moving patches
-    // rank before static ones where a point is on both
-    typedef std::tuple<scalar, scalar, scalar, int, int, int> Candidate;
+    // Data reduction: by default the wall correction reaches a quarter of
+    // the moving patches' extent
+    if (settings.reduction.correctionRadius <= 0)
+    {
+        boundBox bodies;
+        for (const rbfq::BoundarySurface& surface : surfaces_)
+        {
+            const rbfq::PointArray& sp = surface.points();
+            for (label i = 0; i < sp.rows(); ++i)
+            {
+                bodies.add(project(point(sp(i, 0), sp(i, 1), sp(i, 2))));
+            }
+        }
+        settings.reduction.correctionRadius =
+            0.25*max(bodies.mag(), mergeTol);
+    }
+
+    // Candidate centres: (projected position, rank, source, local spacing);
+    // moving patches rank before static ones where a point is on both
+    typedef std::tuple<scalar, scalar, scalar, int, int, int, scalar>
+        Candidate;
     std::vector<Candidate> candidates;
+
+    // The shortest edge (projected: not the 2D thickness) at each point
+    auto shortestEdges = [this]
+    (
+        const label nPoints,
+        const std::function<point(label)>& pointAt,
+        const std::function<void(std::function<void(label, label)>)>& edges
+    )
+    {
+        scalarField h(nPoints, GREAT);
+        edges
+        (
+            [&](label a, label b)
+            {
+                const scalar l = mag(project(pointAt(a)) - project(pointAt(b)));
+                if (l > 0)
+                {
+                    h[a] = min(h[a], l);
+                    h[b] = min(h[b], l);
+                }
+            }
+        );
+        forAll(h, i)
+        {
+            if (h[i] == GREAT)
+            {
+                h[i] = 0;
+            }
+        }
+        return h;
+    };
 
     for (int m = 0; m < int(surfaces_.size()); ++m)
     {
         const rbfq::PointArray& sp = surfaces_[m].points();
+        const rbfq::BoundarySurface::FaceList& sf = surfaces_[m].faces();
+        const scalarField h
+        (
+            shortestEdges
+            (
+                sp.rows(),
+                [&sp](label i) { return point(sp(i, 0), sp(i, 1), sp(i, 2)); },
+                [&sf](std::function<void(label, label)> edge)
+                {
+                    for (const auto& f : sf)
+                    {
+                        for (std::size_t k = 0; k < f.size(); ++k)
+                        {
+                            edge(f[k], f[(k + 1) % f.size()]);
+                        }
+                    }
+                }
+            )
+        );
         for (int i = 0; i < sp.rows(); ++i)
         {
             const point p(project(point(sp(i, 0), sp(i, 1), sp(i, 2))));
-            candidates.push_back(Candidate(p.x(), p.y(), p.z(), 0, m, i));
+            candidates.push_back(Candidate(p.x(), p.y(), p.z(), 0, m, i, h[i]));
         }
     }
 
     List<pointField> procStatic(nProcs);
+    List<scalarField> procStaticH(nProcs);
     {
         DynamicList<point> pts;
+        DynamicList<scalar> hs;
         forAll(staticPatchIDs_, s)
         {
-            const labelList& mp = pbm[staticPatchIDs_[s]].meshPoints();
+            const polyPatch& pp = pbm[staticPatchIDs_[s]];
+            const labelList& mp = pp.meshPoints();
+            const faceList& lf = pp.localFaces();
+            const scalarField h
+            (
+                shortestEdges
+                (
+                    mp.size(),
+                    [&](label i) { return points0()[mp[i]]; },
+                    [&lf](std::function<void(label, label)> edge)
+                    {
+                        for (const face& f : lf)
+                        {
+                            forAll(f, k)
+                            {
+                                edge(f[k], f.nextLabel(k));
+                            }
+                        }
+                    }
+                )
+            );
             forAll(mp, i)
             {
                 pts.append(project(points0()[mp[i]]));
+                hs.append(h[i]);
             }
         }
         procStatic[myProc] = pts;
+        procStaticH[myProc] = hs;
     }
     Pstream::gatherList(procStatic);
     Pstream::scatterList(procStatic);
+    Pstream::gatherList(procStaticH);
+    Pstream::scatterList(procStaticH);
     forAll(procStatic, proci)
     {
-        for (const point& p : procStatic[proci])
+        forAll(procStatic[proci], i)
         {
-            candidates.push_back(Candidate(p.x(), p.y(), p.z(), 1, -1, -1));
+            const point& p = procStatic[proci][i];
+            candidates.push_back
+            (
+                Candidate(p.x(), p.y(), p.z(), 1, -1, -1, procStaticH[proci][i])
+            );
         }
     }
 
-    // Sorted, duplicates (same point on several processors, front and back
-    // of a 2D column, a point shared by two patches) removed: every
+    // Sorted, exact duplicates (same point on several processors, front and
+    // back of a 2D column, a point shared by two patches) removed: every
     // processor gets the same centres in the same order
     std::sort(candidates.begin(), candidates.end());
     centreSources_.clear();
     std::vector<rbfq::Vec3> centres;
+    std::vector<double> spacing;
+    std::vector<int> priority;
     for (std::size_t k = 0; k < candidates.size(); ++k)
     {
         const Candidate& c = candidates[k];
         const rbfq::Vec3 x(std::get<0>(c), std::get<1>(c), std::get<2>(c));
+        const scalar h = std::get<6>(c);
         if (!centres.empty() && (centres.back() - x).norm() <= mergeTol)
         {
+            if (h > 0 && (spacing.back() == 0 || h < spacing.back()))
+            {
+                spacing.back() = h;
+            }
             continue;
         }
         centres.push_back(x);
+        spacing.push_back(h);
+        priority.push_back(std::get<3>(c));
         CentreSource src;
         src.moving = std::get<4>(c);
         src.point = std::get<5>(c);
@@ -212,10 +321,43 @@ void Foam::rbfQuaternionMotionSolver::setUp()
             if (std::abs(h) > mergeTol)
             {
                 centres.push_back(centres[k] - 2*h*n);
+                spacing.push_back(spacing[k]);
+                priority.push_back(2);
                 CentreSource src(centreSources_[k]);
                 src.mirror = true;
                 centreSources_.push_back(src);
             }
+        }
+    }
+
+    // Near-coincident centres (closer than 1e-3 of the local spacing, e.g.
+    // a baffle's sides, a trailing edge closed far below its cells, a point
+    // a hair off the symmetry plane and its image) are one: the moving
+    // patch's, then the static patch's, then the mirror image's
+    {
+        rbfq::PointArray all(label(centres.size()), 3);
+        for (std::size_t k = 0; k < centres.size(); ++k)
+        {
+            all.row(k) = centres[k].transpose();
+        }
+        const rbfq::CentreMerge merge(all, spacing, priority, 1e-3, mergeTol);
+        if (merge.nMerged())
+        {
+            std::vector<rbfq::Vec3> keptCentres;
+            std::vector<CentreSource> keptSources;
+            for (std::size_t k = 0; k < centres.size(); ++k)
+            {
+                if (merge.kept(k))
+                {
+                    keptCentres.push_back(centres[k]);
+                    keptSources.push_back(centreSources_[k]);
+                }
+            }
+            Info<< "rbfQuaternion: " << merge.nMerged() << " near-coincident"
+                << " boundary points merged (closer than 1e-3 of the local"
+                << " edge length)" << endl;
+            centres.swap(keptCentres);
+            centreSources_.swap(keptSources);
         }
     }
 
@@ -306,17 +448,37 @@ void Foam::rbfQuaternionMotionSolver::setUp()
         returnReduce(motion_->localMaxDistance(), maxOp<scalar>())
     );
 
+    const rbfq::ReducedInterpolator& interp = motion_->interpolation();
+    std::string system;
+    if (interp.reduced())
+    {
+        const rbfq::ReductionOptions& r = interp.reduction();
+        system =
+            ", data reduction (tolerance " + sig(r.tolerance, 2)
+          + ", reselect " + sig(r.reselectTolerance, 2) + ", "
+          + std::to_string(r.minCentres) + " to "
+          + std::to_string(r.maxCentres) + " centres, correction radius "
+          + sig(r.correctionRadius, 3) + ", "
+          + std::to_string(returnReduce(label(interp.nCorrected()), sumOp<label>()))
+          + " positions corrected): centres chosen at the first motion";
+    }
+    else
+    {
+        system =
+            ", solver " + interp.interpolator()->solverName()
+          + ", condition estimate "
+          + sig(interp.interpolator()->conditionEstimate(), 2);
+    }
+
     Info<< "rbfQuaternion: set-up: " << centres.size() << " centres ("
         << movingPatchIDs_.size() << " moving, " << staticPatchIDs_.size()
         << " static patches), method "
         << settings.method.c_str()
         << ", kernel " << settings.kernel.c_str() << " "
-        << motion_->interpolator().kernel().parameterDescription().c_str()
+        << motion_->method().kernel().parameterDescription().c_str()
         << motion_->method().description().c_str()
         << (motion_->settings().rbf.polynomial ? ", polynomial" : "")
-        << ", solver " << motion_->interpolator().solverName().c_str()
-        << ", condition estimate "
-        << sig(motion_->interpolator().conditionEstimate(), 2).c_str()
+        << system.c_str()
         << ", " << returnReduce(motion_->nPoints(), sumOp<label>())
         << " positions evaluated"
         << (emptyDir_ >= 0 ? " (2D)" : " (3D)")
@@ -329,8 +491,11 @@ void Foam::rbfQuaternionMotionSolver::setUp()
 
 void Foam::rbfQuaternionMotionSolver::readState()
 {
-    const std::vector<double> s0(motion_->state());
-    if (s0.empty())
+    // What is carried from step to step: the method's state (e.g. the
+    // rotation branches of rigidMotionRbf) and the reduction's centres
+    const bool hasState = !motion_->state().empty();
+    const bool reduced = motion_->interpolation().reduced();
+    if (!hasState && !reduced)
     {
         state_.clear();
         return;
@@ -353,11 +518,15 @@ void Foam::rbfQuaternionMotionSolver::readState()
         io.readOpt() = IOobject::MUST_READ;
     }
     state_.reset(new IOdictionary(io));
+    const fileName where(runTime.timeName()/"uniform"/io.name());
 
-    if (found)
+    if (found && hasState)
     {
         const word method(state_->getOrDefault<word>("method", word::null));
-        const scalarList values(state_->get<scalarList>("state"));
+        const scalarList values
+        (
+            state_->getOrDefault<scalarList>("state", scalarList())
+        );
         std::vector<double> s(values.begin(), values.end());
         if (method != motion_->settings().method)
         {
@@ -373,8 +542,7 @@ void Foam::rbfQuaternionMotionSolver::readState()
             try
             {
                 motion_->setState(s);
-                Info<< "rbfQuaternion: state read from "
-                    << runTime.timeName()/"uniform"/io.name() << endl;
+                Info<< "rbfQuaternion: state read from " << where << endl;
             }
             catch (const rbfq::InputError& err)
             {
@@ -386,14 +554,51 @@ void Foam::rbfQuaternionMotionSolver::readState()
             }
         }
     }
-    else if (runTime.value() > 0)
+    if (found && reduced && state_->found("selection"))
+    {
+        const labelList sel(state_->get<labelList>("selection"));
+        try
+        {
+            motion_->setSelection(std::vector<int>(sel.begin(), sel.end()));
+            Info<< "rbfQuaternion: " << sel.size()
+                << " reduced centres read from " << where << endl;
+        }
+        catch (const rbfq::InputError& err)
+        {
+            WarningInFunction
+                << "rbfQuaternion: the reduced centres of "
+                << state_->objectPath() << " not used: " << err.what() << nl
+                << "    They are chosen again at the first step." << endl;
+        }
+        catch (const rbfq::NumericalError& err)
+        {
+            FatalErrorInFunction
+                << "rbfQuaternion: the reduced centres of "
+                << state_->objectPath() << " give a system that cannot be"
+                << " trusted:" << nl << err.what() << nl
+                << exit(FatalError);
+        }
+    }
+    if (!found && runTime.value() > 0)
     {
         WarningInFunction
-            << "rbfQuaternion: no " << runTime.timeName()/"uniform"/io.name()
-            << " at the start time " << runTime.timeName() << ": the"
-            << " rotations of the boundary start on their principal branch"
-            << " (|angle| <= 180 degrees).  A restart from a time this"
-            << " solver wrote finds it there." << endl;
+            << "rbfQuaternion: no " << where << " at the start time "
+            << runTime.timeName() << ":"
+            << (
+                   hasState
+                 ? " the rotations of the boundary start on their principal"
+                   " branch (|angle| <= 180 degrees)."
+                 : ""
+               )
+            << (
+                   reduced
+                 ? " the reduced centres are chosen again at the first step"
+                   " (the motion differs slightly from an uninterrupted"
+                   " run's)."
+                 : ""
+               )
+            << "  A restart from a time this solver wrote finds it there."
+            << endl;
     }
     storeState();
 }
@@ -405,15 +610,24 @@ void Foam::rbfQuaternionMotionSolver::storeState()
     {
         return;
     }
-    const std::vector<double> s(motion_->state());
-    scalarList values(label(s.size()));
-    forAll(values, i)
-    {
-        values[i] = s[i];
-    }
     state_->set("method", word(motion_->settings().method));
     state_->set("nCentres", label(motion_->nCentres()));
-    state_->set("state", values);
+
+    const std::vector<double> s(motion_->state());
+    if (!s.empty())
+    {
+        scalarList values(label(s.size()));
+        forAll(values, i)
+        {
+            values[i] = s[i];
+        }
+        state_->set("state", values);
+    }
+    if (motion_->interpolation().reduced())
+    {
+        const std::vector<int>& sel = motion_->selection();
+        state_->set("selection", labelList(sel.begin(), sel.end()));
+    }
 }
 
 

@@ -6,6 +6,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "BoundarySurface.H"
+#include "unionFind.H"
 #include "PointSearch.H"
 
 #include <Eigen/Geometry>
@@ -27,18 +28,6 @@ bool lexLess(const rbfq::PointArray& a, int i, const rbfq::PointArray& b, int j)
         if (b(j, d) < a(i, d)) return false;
     }
     return false;
-}
-
-
-//- Root of a union-find forest, with path halving
-int findRoot(std::vector<int>& parent, int i)
-{
-    while (parent[i] != i)
-    {
-        parent[i] = parent[parent[i]];
-        i = parent[i];
-    }
-    return i;
 }
 
 
@@ -195,12 +184,7 @@ rbfq::BoundarySurface rbfq::BoundarySurface::merged
             search.withinRadius(all.row(i).transpose(), mergeTolerance, hits);
             for (std::size_t h = 0; h < hits.size(); ++h)
             {
-                const int a = findRoot(parent, i);
-                const int b = findRoot(parent, hits[h].first);
-                if (a != b)
-                {
-                    parent[std::max(a, b)] = std::min(a, b);
-                }
+                unionFind::join(parent, i, hits[h].first);
             }
         }
     }
@@ -210,7 +194,7 @@ rbfq::BoundarySurface rbfq::BoundarySurface::merged
     std::vector<int> roots;
     for (int i = 0; i < nAll; ++i)
     {
-        const int r = findRoot(parent, i);
+        const int r = unionFind::root(parent, i);
         if (rep[r] < 0)
         {
             rep[r] = i;
@@ -259,7 +243,7 @@ rbfq::BoundarySurface rbfq::BoundarySurface::merged
         for (int i = 0; i < np; ++i)
         {
             pieceToMerged[p][i] =
-                rootToMerged[findRoot(parent, offset[p] + i)];
+                rootToMerged[unionFind::root(parent, offset[p] + i)];
         }
     }
 

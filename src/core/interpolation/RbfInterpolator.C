@@ -345,10 +345,7 @@ void rbfq::RbfInterpolator::factorize()
      && options_.storage != RbfOptions::denseStorage
      && (
             options_.storage == RbfOptions::sparseStorage
-         || (
-                n >= treeMinCentres
-             && kernel_->supportRadius() < treeFraction*diagonal_
-            )
+         || smallSupport(*kernel_, n, diagonal_)
         );
 
     bool ok = false;
@@ -792,6 +789,22 @@ void rbfq::RbfInterpolator::evaluate
             o += b[k]*polyCoeffs_.row(k).transpose();
         }
     }
+}
+
+
+// * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
+
+bool rbfq::RbfInterpolator::smallSupport
+(
+    const Kernel& kernel,
+    int nCentres,
+    double diagonal
+)
+{
+    return
+        kernel.compact()
+     && nCentres >= treeMinCentres
+     && kernel.supportRadius() < treeFraction*diagonal;
 }
 
 

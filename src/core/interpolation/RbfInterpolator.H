@@ -357,6 +357,12 @@ public:
     ~RbfInterpolator();
 
 
+    //- Is the support small for these centres (compact kernel, support
+    //  below a fifth of the bounding-box diagonal, at least 64 centres)?
+    //  Then the matrix is stored sparse and evaluated with the tree.
+    static bool smallSupport(const Kernel& kernel, int nCentres, double diagonal);
+
+
     // Member Functions
 
         //- Fit the values at the centres (N x 3): O(N^2), no

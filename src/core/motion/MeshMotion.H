@@ -122,10 +122,19 @@ public:
     //- The settings (as the method uses them)
     const Settings& settings() const { return method_->settings(); }
 
-    //- The RBF interpolator
-    const RbfInterpolator& interpolator() const
+    //- The RBF interpolation of the centres' values (reduced or not)
+    const ReducedInterpolator& interpolation() const
     {
-        return method_->interpolator();
+        return method_->interpolation();
+    }
+
+    //- The centres chosen by the reduction (all without it)
+    const std::vector<int>& selection() const { return method_->selection(); }
+
+    //- Restore a selection()
+    void setSelection(const std::vector<int>& idx)
+    {
+        method_->setSelection(idx);
     }
 
     //- Number of centres

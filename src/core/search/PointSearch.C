@@ -164,4 +164,44 @@ void rbfq::PointSearch::withinRadius
     std::sort(hits.begin(), hits.end());
 }
 
+
+void rbfq::PointSearch::kNearest
+(
+    const Vec3& x,
+    int k,
+    std::vector<Hit>& hits
+) const
+{
+    hits.clear();
+    const std::size_t n =
+        std::min<std::size_t>(std::max(k, 0), points_.rows());
+    if (n == 0)
+    {
+        return;
+    }
+    const double q[3] = {x[0], x[1], x[2]};
+    std::vector<std::size_t> idx(n);
+    std::vector<double> d2(n);
+    nanoflann::KNNResultSet<double, std::size_t> result(n);
+    result.init(idx.data(), d2.data());
+    tree_->tree.findNeighbors(result, q, SearchParams());
+
+    const std::size_t found = result.size();
+    hits.reserve(found);
+    for (std::size_t i = 0; i < found; ++i)
+    {
+        hits.push_back(Hit(static_cast<int>(idx[i]), std::sqrt(d2[i])));
+    }
+    std::sort
+    (
+        hits.begin(),
+        hits.end(),
+        [](const Hit& a, const Hit& b)
+        {
+            return a.second < b.second
+                || (a.second == b.second && a.first < b.first);
+        }
+    );
+}
+
 // ************************************************************************* //

@@ -72,6 +72,9 @@ public:
 
     //- All points within distance r of x (r inclusive), sorted by index
     void withinRadius(const Vec3& x, double r, std::vector<Hit>& hits) const;
+
+    //- The k points closest to x (all if fewer), by distance, ties by index
+    void kNearest(const Vec3& x, int k, std::vector<Hit>& hits) const;
 };
 
 } // End namespace rbfq

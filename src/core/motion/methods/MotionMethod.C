@@ -37,11 +37,19 @@ rbfq::MotionMethod::MotionMethod
     (
         Kernel::New(context.settings.kernel, context.settings.kernelParameters)
     ),
-    interpolator_(new RbfInterpolator(context.centres, kernel_, options))
+    interpolator_
+    (
+        new ReducedInterpolator
+        (
+            context.centres,
+            kernel_,
+            options,
+            context.settings.reduction,
+            points_
+        )
+    )
 {
     settings_.rbf = options;
-    // The points are the same every step: their stencils once, here
-    interpolator_->setEvaluationPoints(points_);
 }
 
 

@@ -42,7 +42,7 @@ SourceFiles
 #include "rbfqTypes.H"
 #include "Registry.H"
 #include "Kernel.H"
-#include "RbfInterpolator.H"
+#include "ReducedInterpolator.H"
 #include "RigidMotion.H"
 #include "Weight.H"
 
@@ -87,6 +87,10 @@ struct MotionSettings
 
     //- Polynomial, solver, regularization, conditioning
     RbfOptions rbf;
+
+    //- Data reduction (off by default here; the OpenFOAM layer's default
+    //  depends on the case)
+    ReductionOptions reduction;
 
     //- Hybrid: the weighting function and its parameters
     std::string weight;
@@ -175,8 +179,8 @@ protected:
         //- The kernel, shared with the interpolator
         std::shared_ptr<const Kernel> kernel_;
 
-        //- The factorized RBF system
-        std::unique_ptr<RbfInterpolator> interpolator_;
+        //- The RBF interpolation of the centres' values (reduced or not)
+        std::unique_ptr<ReducedInterpolator> interpolator_;
 
 
     // Protected Member Functions
@@ -251,11 +255,30 @@ public:
         //- The settings
         const MotionSettings& settings() const { return settings_; }
 
-        //- The RBF interpolator
-        const RbfInterpolator& interpolator() const { return *interpolator_; }
+        //- The RBF interpolation of the centres' values
+        const ReducedInterpolator& interpolation() const
+        {
+            return *interpolator_;
+        }
 
-        //- Number of centres
-        int nCentres() const { return interpolator_->nCentres(); }
+        //- The centres chosen by the reduction (all without it)
+        const std::vector<int>& selection() const
+        {
+            return interpolator_->selection();
+        }
+
+        //- Restore a selection() (InputError "selection" if it does not
+        //  fit)
+        void setSelection(const std::vector<int>& idx)
+        {
+            interpolator_->setSelection(idx);
+        }
+
+        //- The kernel
+        const Kernel& kernel() const { return *kernel_; }
+
+        //- Number of centres (every boundary point given)
+        int nCentres() const { return interpolator_->nBoundary(); }
 
         //- Number of points moved
         int nPoints() const { return static_cast<int>(points_.rows()); }

@@ -110,6 +110,13 @@ void rbfq::RigidMotionRbfMethod::solve
         {
             values.col(k) = xi.col(active[k]);
         }
+        // Reduction: rotations and moments are measured apart
+        std::vector<int> groups(active.size());
+        for (std::size_t k = 0; k < active.size(); ++k)
+        {
+            groups[k] = active[k] < 3 ? 0 : 1;
+        }
+        interpolator_->setColumnGroups(groups);
         interpolator_->fitColumns(values);
         timings.fit = watch.lap();
 

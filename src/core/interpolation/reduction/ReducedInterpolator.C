@@ -1,0 +1,607 @@
+/*---------------------------------------------------------------------------*\
+  rbfQuaternion: RBF/quaternion mesh motion for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License version 3 or later.
+\*---------------------------------------------------------------------------*/
+
+#include "ReducedInterpolator.H"
+#include "PointSearch.H"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+// * * * * * * * * * * * * * * * ReductionOptions  * * * * * * * * * * * * * //
+
+rbfq::ReductionOptions::ReductionOptions()
+:
+    mode(off),
+    autoMinPoints(2000),
+    active(false),
+    tolerance(1e-3),
+    reselectTolerance(1e-2),
+    minCentres(32),
+    maxCentres(4000),
+    correctionRadius(0),
+    correctionNeighbours(8)
+{}
+
+
+std::vector<std::string> rbfq::ReductionOptions::modeNames()
+{
+    return std::vector<std::string>({"off", "on", "auto"});
+}
+
+
+rbfq::ReductionOptions::Mode rbfq::ReductionOptions::modeFromName
+(
+    const std::string& name
+)
+{
+    if (name == "off" || name == "no" || name == "false")
+    {
+        return off;
+    }
+    if (name == "on" || name == "yes" || name == "true")
+    {
+        return on;
+    }
+    if (name == "auto")
+    {
+        return automatic;
+    }
+    throw InputError
+    (
+        "reduction", "Unknown reduction choice '" + name + "'", modeNames()
+    );
+}
+
+
+void rbfq::ReductionOptions::check() const
+{
+    if (!(tolerance > 0 && tolerance < 1))
+    {
+        throw InputError
+        (
+            "reductionTolerance",
+            "the reduction tolerance must be in (0, 1), not "
+          + std::to_string(tolerance)
+        );
+    }
+    if (!(reselectTolerance >= tolerance))
+    {
+        throw InputError
+        (
+            "reselectTolerance",
+            "reselectTolerance must be at least reductionTolerance ("
+          + std::to_string(tolerance) + "), not "
+          + std::to_string(reselectTolerance)
+        );
+    }
+    if (minCentres < 1 || maxCentres < minCentres)
+    {
+        throw InputError
+        (
+            "maxCentres",
+            "need 1 <= minCentres <= maxCentres, not minCentres "
+          + std::to_string(minCentres) + ", maxCentres "
+          + std::to_string(maxCentres)
+        );
+    }
+    if (!(correctionRadius >= 0))
+    {
+        throw InputError
+        (
+            "correctionRadius",
+            "the correction radius must be > 0 (or 0: automatic), not "
+          + std::to_string(correctionRadius)
+        );
+    }
+    if (correctionNeighbours < 1)
+    {
+        throw InputError
+        (
+            "correctionNeighbours",
+            "correctionNeighbours must be at least 1, not "
+          + std::to_string(correctionNeighbours)
+        );
+    }
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+std::unique_ptr<rbfq::RbfInterpolator> rbfq::ReducedInterpolator::system
+(
+    const std::vector<int>& idx
+) const
+{
+    PointArray c(idx.size(), 3);
+    for (std::size_t k = 0; k < idx.size(); ++k)
+    {
+        c.row(k) = boundary_.row(idx[k]);
+    }
+    return std::unique_ptr<RbfInterpolator>
+    (
+        new RbfInterpolator(c, kernel_, options_)
+    );
+}
+
+
+std::vector<double> rbfq::ReducedInterpolator::groupScales
+(
+    const Eigen::MatrixXd& values
+) const
+{
+    const int nc = static_cast<int>(values.cols());
+    int nGroups = 1;
+    for (int c = 0; c < nc && !columnGroups_.empty(); ++c)
+    {
+        nGroups = std::max(nGroups, columnGroups_[c] + 1);
+    }
+    std::vector<double> scales(nGroups, 0);
+    std::vector<double> sq(nGroups);
+    for (Eigen::Index i = 0; i < values.rows(); ++i)
+    {
+        std::fill(sq.begin(), sq.end(), 0.0);
+        for (int c = 0; c < nc; ++c)
+        {
+            sq[columnGroups_.empty() ? 0 : columnGroups_[c]] +=
+                values(i, c)*values(i, c);
+        }
+        for (int g = 0; g < nGroups; ++g)
+        {
+            scales[g] = std::max(scales[g], std::sqrt(sq[g]));
+        }
+    }
+    return scales;
+}
+
+
+Eigen::VectorXd rbfq::ReducedInterpolator::pointErrors
+(
+    const Eigen::MatrixXd& e,
+    const std::vector<double>& scales
+) const
+{
+    const int nc = static_cast<int>(e.cols());
+    const int nGroups = static_cast<int>(scales.size());
+    Eigen::VectorXd err(e.rows());
+    std::vector<double> sq(nGroups);
+    for (Eigen::Index i = 0; i < e.rows(); ++i)
+    {
+        std::fill(sq.begin(), sq.end(), 0.0);
+        for (int c = 0; c < nc; ++c)
+        {
+            sq[columnGroups_.empty() ? 0 : columnGroups_[c]] += e(i, c)*e(i, c);
+        }
+        double worst = 0;
+        for (int g = 0; g < nGroups; ++g)
+        {
+            if (scales[g] > 0)
+            {
+                worst = std::max(worst, std::sqrt(sq[g])/scales[g]);
+            }
+        }
+        err[i] = worst;
+    }
+    return err;
+}
+
+
+void rbfq::ReducedInterpolator::fitSubset
+(
+    RbfInterpolator& rbf,
+    const std::vector<int>& idx,
+    const Eigen::MatrixXd& values,
+    Eigen::MatrixXd& e
+) const
+{
+    Eigen::MatrixXd sub(idx.size(), values.cols());
+    for (std::size_t k = 0; k < idx.size(); ++k)
+    {
+        sub.row(k) = values.row(idx[k]);
+    }
+    rbf.fitColumns(sub);
+
+    RowMatrix at;
+    rbf.evaluate(boundary_, at);
+    e = values - at;
+}
+
+
+std::vector<int> rbfq::ReducedInterpolator::seed
+(
+    const Eigen::MatrixXd& values
+) const
+{
+    const int n = nBoundary();
+    const int m = std::min(reduction_.minCentres, n);
+
+    // The first: the largest value (lowest index on a tie)
+    const Eigen::VectorXd mag = values.rowwise().norm();
+    int first = 0;
+    for (int i = 1; i < n; ++i)
+    {
+        if (mag[i] > mag[first])
+        {
+            first = i;
+        }
+    }
+
+    // Then each the farthest from those chosen
+    std::vector<int> chosen(1, first);
+    Eigen::VectorXd d =
+        (boundary_.rowwise() - boundary_.row(first)).rowwise().norm();
+    while (static_cast<int>(chosen.size()) < m)
+    {
+        int far = 0;
+        for (int i = 1; i < n; ++i)
+        {
+            if (d[i] > d[far])
+            {
+                far = i;
+            }
+        }
+        if (!(d[far] > 0))
+        {
+            break;
+        }
+        chosen.push_back(far);
+        d = d.cwiseMin
+        (
+            (boundary_.rowwise() - boundary_.row(far)).rowwise().norm()
+        );
+    }
+    return chosen;
+}
+
+
+void rbfq::ReducedInterpolator::select(const Eigen::MatrixXd& values)
+{
+    const int n = nBoundary();
+    const std::vector<double> scales = groupScales(values);
+
+    std::vector<int> current = selected_.empty() ? seed(values) : selected_;
+    std::unique_ptr<RbfInterpolator> rbf;
+    std::vector<int> good;
+    std::unique_ptr<RbfInterpolator> goodRbf;
+    Eigen::MatrixXd e, goodE;
+    std::string stop;
+
+    while (true)
+    {
+        try
+        {
+            rbf = system(current);
+            fitSubset(*rbf, current, values, e);
+        }
+        catch (const NumericalError&)
+        {
+            if (goodRbf)
+            {
+                stop = ", stopped: the next set is too ill-conditioned";
+                break;
+            }
+            throw;
+        }
+        good = current;
+        goodRbf = std::move(rbf);
+        goodE = e;
+
+        const Eigen::VectorXd err = pointErrors(e, scales);
+        const double worst = err.maxCoeff();
+        const int size = static_cast<int>(current.size());
+        if (worst <= reduction_.tolerance || size >= n)
+        {
+            break;
+        }
+        if (size >= reduction_.maxCentres)
+        {
+            stop = ", stopped at maxCentres before reductionTolerance";
+            break;
+        }
+
+        // The candidates: worst first (lowest index on a tie)
+        std::vector<char> inSet(n, 0);
+        for (const int i : current)
+        {
+            inSet[i] = 1;
+        }
+        std::vector<int> order;
+        for (int i = 0; i < n; ++i)
+        {
+            if (!inSet[i] && err[i] > reduction_.tolerance)
+            {
+                order.push_back(i);
+            }
+        }
+        std::stable_sort
+        (
+            order.begin(),
+            order.end(),
+            [&err](int a, int b) { return err[a] > err[b]; }
+        );
+
+        // A batch of well separated ones
+        const int room = reduction_.maxCentres - size;
+        const int batch = std::min(room, std::max(1, size/2));
+        PointArray cur(size, 3);
+        for (int k = 0; k < size; ++k)
+        {
+            cur.row(k) = boundary_.row(current[k]);
+        }
+        const PointSearch inCurrent(cur);
+        std::vector<int> added;
+        for (const int i : order)
+        {
+            if (static_cast<int>(added.size()) >= batch)
+            {
+                break;
+            }
+            const Vec3 x(boundary_.row(i).transpose());
+            const double spacing = inCurrent.nearest(x).second;
+            bool apart = true;
+            for (const int j : added)
+            {
+                if ((boundary_.row(j).transpose() - x).norm() <= spacing)
+                {
+                    apart = false;
+                    break;
+                }
+            }
+            if (apart)
+            {
+                added.push_back(i);
+            }
+        }
+        if (added.empty())
+        {
+            break;
+        }
+        current.insert(current.end(), added.begin(), added.end());
+    }
+
+    selected_ = good;
+    errors_ = goodE;
+    error_ = pointErrors(goodE, scales).maxCoeff();
+    install(std::move(goodRbf));
+
+    std::ostringstream msg;
+    msg << "selected " << selected_.size() << " of " << n
+        << " centres, boundary error " << std::setprecision(2)
+        << std::scientific << error_ << stop;
+    event_ = msg.str();
+}
+
+
+void rbfq::ReducedInterpolator::install(std::unique_ptr<RbfInterpolator> rbf)
+{
+    rbf_ = std::move(rbf);
+    rbf_->setEvaluationPoints(points_);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+rbfq::ReducedInterpolator::ReducedInterpolator
+(
+    const PointArray& boundary,
+    std::shared_ptr<const Kernel> kernel,
+    const RbfOptions& options,
+    const ReductionOptions& reduction,
+    const PointArray& points
+)
+:
+    boundary_(boundary),
+    kernel_(kernel),
+    options_(options),
+    reduction_(reduction),
+    points_(points),
+    columnGroups_(),
+    selected_(),
+    rbf_(),
+    correction_(),
+    evaluated_(),
+    errors_(),
+    error_(0),
+    zero_(true),
+    event_()
+{
+    if (boundary_.rows() == 0)
+    {
+        throw InputError("centres", "ReducedInterpolator: no boundary points");
+    }
+    const double diagonal =
+        (boundary_.colwise().maxCoeff() - boundary_.colwise().minCoeff())
+       .norm();
+    reduction_.active =
+        reduction_.mode == ReductionOptions::on
+     || (
+            reduction_.mode == ReductionOptions::automatic
+         && nBoundary() >= reduction_.autoMinPoints
+         && !RbfInterpolator::smallSupport(*kernel_, nBoundary(), diagonal)
+        );
+    // Nothing to gain below the seed's size
+    if (nBoundary() <= reduction_.minCentres)
+    {
+        reduction_.active = false;
+    }
+    reduction_.check();
+    if (reduction_.active && reduction_.correctionRadius == 0)
+    {
+        reduction_.correctionRadius = 0.25*diagonal;
+    }
+
+    if (reduction_.active)
+    {
+        correction_.reset
+        (
+            new WallCorrection
+            (
+                boundary_,
+                points_,
+                reduction_.correctionNeighbours,
+                reduction_.correctionRadius
+            )
+        );
+    }
+    else
+    {
+        selected_.resize(nBoundary());
+        for (int i = 0; i < nBoundary(); ++i)
+        {
+            selected_[i] = i;
+        }
+        install(system(selected_));
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void rbfq::ReducedInterpolator::setColumnGroups(const std::vector<int>& groups)
+{
+    for (const int g : groups)
+    {
+        if (g < 0)
+        {
+            throw Error("ReducedInterpolator: negative column group");
+        }
+    }
+    columnGroups_ = groups;
+}
+
+
+void rbfq::ReducedInterpolator::fitColumns(const Eigen::MatrixXd& values)
+{
+    if (values.rows() != nBoundary())
+    {
+        std::ostringstream msg;
+        msg << "ReducedInterpolator: " << values.rows() << " values for "
+            << nBoundary() << " boundary points";
+        throw Error(msg.str());
+    }
+    if
+    (
+        !columnGroups_.empty()
+     && static_cast<Eigen::Index>(columnGroups_.size()) != values.cols()
+    )
+    {
+        throw Error("ReducedInterpolator: column groups do not fit the values");
+    }
+    event_.clear();
+
+    if (!reduction_.active)
+    {
+        rbf_->fitColumns(values);
+        zero_ = false;
+        return;
+    }
+
+    zero_ = !(values.cwiseAbs().maxCoeff() > 0);
+    if (zero_)
+    {
+        errors_.setZero(nBoundary(), values.cols());
+        error_ = 0;
+        return;
+    }
+
+    if (selected_.empty())
+    {
+        select(values);
+        return;
+    }
+
+    fitSubset(*rbf_, selected_, values, errors_);
+    error_ = pointErrors(errors_, groupScales(values)).maxCoeff();
+    if
+    (
+        error_ > reduction_.reselectTolerance
+     && nCentres() < std::min(nBoundary(), reduction_.maxCentres)
+    )
+    {
+        select(values);
+        event_ = "error grew past reselectTolerance: " + event_;
+    }
+}
+
+
+void rbfq::ReducedInterpolator::fit(const PointArray& values)
+{
+    fitColumns(Eigen::MatrixXd(values));
+}
+
+
+void rbfq::ReducedInterpolator::evaluateAtPoints(RowMatrix& out) const
+{
+    if (zero_ || !rbf_)
+    {
+        out.setZero(points_.rows(), std::max<Eigen::Index>(errors_.cols(), 3));
+        return;
+    }
+    rbf_->evaluateAtPoints(out);
+    if (correction_)
+    {
+        correction_->add(errors_, out);
+    }
+}
+
+
+void rbfq::ReducedInterpolator::evaluateAtPoints(PointArray& out) const
+{
+    if (!correction_ && rbf_ && !zero_)
+    {
+        rbf_->evaluateAtPoints(out);
+        return;
+    }
+    RowMatrix all;
+    evaluateAtPoints(all);
+    if (all.cols() != 3)
+    {
+        throw Error("ReducedInterpolator: three columns expected");
+    }
+    out = all;
+}
+
+
+void rbfq::ReducedInterpolator::setSelection(const std::vector<int>& idx)
+{
+    if (!reduction_.active)
+    {
+        if (idx.size() != selected_.size())
+        {
+            throw InputError
+            (
+                "selection",
+                "a reduced selection was given, but the reduction is off"
+            );
+        }
+        return;
+    }
+    std::vector<char> seen(nBoundary(), 0);
+    for (const int i : idx)
+    {
+        if (i < 0 || i >= nBoundary() || seen[i])
+        {
+            throw InputError
+            (
+                "selection",
+                "the centre selection does not fit these boundary points"
+                " (index " + std::to_string(i) + " of "
+              + std::to_string(nBoundary()) + ")"
+            );
+        }
+        seen[i] = 1;
+    }
+    selected_ = idx;
+    rbf_.reset();
+    if (!selected_.empty())
+    {
+        install(system(selected_));
+    }
+}
+
+// ************************************************************************* //
