@@ -20,19 +20,6 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 T=200
 T1=190
 
-# moveParallel dir log [moveDynamicMesh options]: decomposePar (unless
-# decomposed), mpirun -np 2 moveDynamicMesh -parallel
-moveParallel()
-{
-    local dir="$1" log="$2"
-    shift 2
-    (
-        cd "$dir" &&
-        { [ -d processor0 ] || decomposePar > log.decomposePar 2>&1; } &&
-        mpirun -np 2 --oversubscribe moveDynamicMesh -parallel "$@" > "$log" 2>&1
-    )
-}
-
 #------------------------------------------------------------------------------
 # The leaf
 

@@ -130,64 +130,35 @@ std::unique_ptr<rbfq::RbfInterpolator> rbfq::ReducedInterpolator::system
 }
 
 
-std::vector<double> rbfq::ReducedInterpolator::groupScales
+Eigen::VectorXd rbfq::ReducedInterpolator::weightedNorms
 (
-    const Eigen::MatrixXd& values
+    const Eigen::MatrixXd& m
 ) const
 {
-    const int nc = static_cast<int>(values.cols());
-    int nGroups = 1;
-    for (int c = 0; c < nc && !columnGroups_.empty(); ++c)
+    if (columnWeights_.empty())
     {
-        nGroups = std::max(nGroups, columnGroups_[c] + 1);
+        return m.rowwise().norm();
     }
-    std::vector<double> scales(nGroups, 0);
-    std::vector<double> sq(nGroups);
-    for (Eigen::Index i = 0; i < values.rows(); ++i)
+    Eigen::RowVectorXd w(m.cols());
+    for (Eigen::Index c = 0; c < m.cols(); ++c)
     {
-        std::fill(sq.begin(), sq.end(), 0.0);
-        for (int c = 0; c < nc; ++c)
-        {
-            sq[columnGroups_.empty() ? 0 : columnGroups_[c]] +=
-                values(i, c)*values(i, c);
-        }
-        for (int g = 0; g < nGroups; ++g)
-        {
-            scales[g] = std::max(scales[g], std::sqrt(sq[g]));
-        }
+        w[c] = columnWeights_[c];
     }
-    return scales;
+    return (m.array().rowwise()*w.array()).matrix().rowwise().norm();
 }
 
 
 Eigen::VectorXd rbfq::ReducedInterpolator::pointErrors
 (
     const Eigen::MatrixXd& e,
-    const std::vector<double>& scales
+    double scale
 ) const
 {
-    const int nc = static_cast<int>(e.cols());
-    const int nGroups = static_cast<int>(scales.size());
-    Eigen::VectorXd err(e.rows());
-    std::vector<double> sq(nGroups);
-    for (Eigen::Index i = 0; i < e.rows(); ++i)
+    if (!(scale > 0))
     {
-        std::fill(sq.begin(), sq.end(), 0.0);
-        for (int c = 0; c < nc; ++c)
-        {
-            sq[columnGroups_.empty() ? 0 : columnGroups_[c]] += e(i, c)*e(i, c);
-        }
-        double worst = 0;
-        for (int g = 0; g < nGroups; ++g)
-        {
-            if (scales[g] > 0)
-            {
-                worst = std::max(worst, std::sqrt(sq[g])/scales[g]);
-            }
-        }
-        err[i] = worst;
+        return Eigen::VectorXd::Zero(e.rows());
     }
-    return err;
+    return weightedNorms(e)/scale;
 }
 
 
@@ -221,7 +192,7 @@ std::vector<int> rbfq::ReducedInterpolator::seed
     const int m = std::min(reduction_.minCentres, n);
 
     // The first: the largest value (lowest index on a tie)
-    const Eigen::VectorXd mag = values.rowwise().norm();
+    const Eigen::VectorXd mag = weightedNorms(values);
     int first = 0;
     for (int i = 1; i < n; ++i)
     {
@@ -262,7 +233,7 @@ std::vector<int> rbfq::ReducedInterpolator::seed
 void rbfq::ReducedInterpolator::select(const Eigen::MatrixXd& values)
 {
     const int n = nBoundary();
-    const std::vector<double> scales = groupScales(values);
+    const double scale = weightedNorms(values).maxCoeff();
 
     std::vector<int> current = selected_.empty() ? seed(values) : selected_;
     std::unique_ptr<RbfInterpolator> rbf;
@@ -291,7 +262,7 @@ void rbfq::ReducedInterpolator::select(const Eigen::MatrixXd& values)
         goodRbf = std::move(rbf);
         goodE = e;
 
-        const Eigen::VectorXd err = pointErrors(e, scales);
+        const Eigen::VectorXd err = pointErrors(e, scale);
         const double worst = err.maxCoeff();
         const int size = static_cast<int>(current.size());
         if (worst <= reduction_.tolerance || size >= n)
@@ -366,7 +337,7 @@ void rbfq::ReducedInterpolator::select(const Eigen::MatrixXd& values)
 
     selected_ = good;
     errors_ = goodE;
-    error_ = pointErrors(goodE, scales).maxCoeff();
+    error_ = pointErrors(goodE, scale).maxCoeff();
     install(std::move(goodRbf));
 
     std::ostringstream msg;
@@ -400,7 +371,8 @@ rbfq::ReducedInterpolator::ReducedInterpolator
     options_(options),
     reduction_(reduction),
     points_(points),
-    columnGroups_(),
+    diagonal_(0),
+    columnWeights_(),
     selected_(),
     rbf_(),
     correction_(),
@@ -414,9 +386,10 @@ rbfq::ReducedInterpolator::ReducedInterpolator
     {
         throw InputError("centres", "ReducedInterpolator: no boundary points");
     }
-    const double diagonal =
+    diagonal_ =
         (boundary_.colwise().maxCoeff() - boundary_.colwise().minCoeff())
        .norm();
+    const double diagonal = diagonal_;
     reduction_.active =
         reduction_.mode == ReductionOptions::on
      || (
@@ -462,16 +435,19 @@ rbfq::ReducedInterpolator::ReducedInterpolator
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void rbfq::ReducedInterpolator::setColumnGroups(const std::vector<int>& groups)
+void rbfq::ReducedInterpolator::setColumnWeights
+(
+    const std::vector<double>& weights
+)
 {
-    for (const int g : groups)
+    for (const double w : weights)
     {
-        if (g < 0)
+        if (!(w > 0))
         {
-            throw Error("ReducedInterpolator: negative column group");
+            throw Error("ReducedInterpolator: column weights must be > 0");
         }
     }
-    columnGroups_ = groups;
+    columnWeights_ = weights;
 }
 
 
@@ -486,11 +462,11 @@ void rbfq::ReducedInterpolator::fitColumns(const Eigen::MatrixXd& values)
     }
     if
     (
-        !columnGroups_.empty()
-     && static_cast<Eigen::Index>(columnGroups_.size()) != values.cols()
+        !columnWeights_.empty()
+     && static_cast<Eigen::Index>(columnWeights_.size()) != values.cols()
     )
     {
-        throw Error("ReducedInterpolator: column groups do not fit the values");
+        throw Error("ReducedInterpolator: column weights do not fit the values");
     }
     event_.clear();
 
@@ -516,7 +492,7 @@ void rbfq::ReducedInterpolator::fitColumns(const Eigen::MatrixXd& values)
     }
 
     fitSubset(*rbf_, selected_, values, errors_);
-    error_ = pointErrors(errors_, groupScales(values)).maxCoeff();
+    error_ = pointErrors(errors_, weightedNorms(values).maxCoeff()).maxCoeff();
     if
     (
         error_ > reduction_.reselectTolerance

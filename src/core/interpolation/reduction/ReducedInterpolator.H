@@ -34,9 +34,10 @@ Description
         the domain by a WallCorrection (exact on the walls, continuous,
         zero beyond the correction radius).
 
-    The columns fitted may be grouped (e.g. a twist's rotation and moment):
-    the error of a point is the largest, over the groups, of its error's
-    norm relative to the group's largest value.
+    The error of a boundary point is the norm of its error row, relative to
+    the largest norm of a row of values; the columns may be weighted in
+    both (a twist's rotation by a length, so that rotation and moment are
+    measured as the displacement they make).
 
     Everything is computed from the values alone, in a fixed order, so
     every processor that holds the same boundary points makes the same
@@ -138,8 +139,11 @@ class ReducedInterpolator
         //- The points evaluateAtPoints() evaluates at
         PointArray points_;
 
-        //- Group of each fitted column (empty: one group)
-        std::vector<int> columnGroups_;
+        //- Diagonal of the boundary points' bounding box
+        double diagonal_;
+
+        //- Weight of each fitted column in the error measure (empty: 1)
+        std::vector<double> columnWeights_;
 
         //- Indices (into boundary_) of the centres, in the order chosen
         std::vector<int> selected_;
@@ -175,15 +179,13 @@ class ReducedInterpolator
             const std::vector<int>& idx
         ) const;
 
-        //- Per-group scale of the values: the largest row norm
-        std::vector<double> groupScales(const Eigen::MatrixXd& values) const;
+        //- The weighted norm of every row
+        Eigen::VectorXd weightedNorms(const Eigen::MatrixXd& m) const;
 
-        //- Relative error of each boundary point for errors e
-        Eigen::VectorXd pointErrors
-        (
-            const Eigen::MatrixXd& e,
-            const std::vector<double>& scales
-        ) const;
+        //- Relative error of each boundary point for errors e and the
+        //  values' scale (their largest weighted norm)
+        Eigen::VectorXd pointErrors(const Eigen::MatrixXd& e, double scale)
+            const;
 
         //- Fit rbf on the selected rows of values; errors at every
         //  boundary point into e
@@ -228,8 +230,10 @@ public:
 
     // Member Functions
 
-        //- Group of each column of the next fits (e.g. {0, 0, 0, 1, 1, 1})
-        void setColumnGroups(const std::vector<int>& groups);
+        //- Weight of each column in the error measure of the next fits
+        //  (> 0; e.g. a twist's rotation times a length, so that the error
+        //  is measured as the displacement it makes)
+        void setColumnWeights(const std::vector<double>& weights);
 
         //- Fit the values at every boundary point (nBoundary x m)
         void fitColumns(const Eigen::MatrixXd& values);
@@ -251,6 +255,12 @@ public:
         bool reduced() const
         {
             return reduction_.active;
+        }
+
+        //- Diagonal of the boundary points' bounding box
+        double boundingBoxDiagonal() const
+        {
+            return diagonal_;
         }
 
         //- Number of boundary points

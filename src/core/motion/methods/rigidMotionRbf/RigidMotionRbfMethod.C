@@ -110,13 +110,17 @@ void rbfq::RigidMotionRbfMethod::solve
         {
             values.col(k) = xi.col(active[k]);
         }
-        // Reduction: rotations and moments are measured apart
-        std::vector<int> groups(active.size());
+        // Reduction: an error in the rotation counts as the displacement
+        // it makes across the centres' extent
+        std::vector<double> weights(active.size(), 1.0);
         for (std::size_t k = 0; k < active.size(); ++k)
         {
-            groups[k] = active[k] < 3 ? 0 : 1;
+            if (active[k] < 3)
+            {
+                weights[k] = interpolator_->boundingBoxDiagonal();
+            }
         }
-        interpolator_->setColumnGroups(groups);
+        interpolator_->setColumnWeights(weights);
         interpolator_->fitColumns(values);
         timings.fit = watch.lap();
 
