@@ -10,8 +10,8 @@
 #     (relative 1e-9): the wall correction matches the walls exactly;
 #   - a restart from 30 (startFrom latestTime) gives the uninterrupted run's
 #     points at 60 (relative 1e-12) and reads the selection back;
-#   - 2 processors, each choosing the centres itself, give the serial
-#     points (relative 1e-9);
+#   - 2 processors (split in x) and 3 (split in y), each processor choosing
+#     the centres itself, give the serial points (relative 1e-9);
 #   - checkMesh at 60 is clean.
 #------------------------------------------------------------------------------
 # shellcheck disable=SC1091
@@ -51,6 +51,12 @@ reducedCase()
 full="$(reducedCase reductionFull "$T")" || finish
 split="$(reducedCase reductionSplit "$T1")" || finish
 para="$(reducedCase reductionParallel "$T")" || finish
+para3="$(reducedCase reductionParallel3 "$T")" || finish
+(
+    cd "$para3" &&
+    foamDictionary system/decomposeParDict -entry numberOfSubdomains -set 3 &&
+    foamDictionary system/decomposeParDict -entry coeffs/n -set "(1 3 1)"
+) > /dev/null 2>&1 || fail "could not set 3 processors in $para3"
 
 (cd "$full" && moveDynamicMesh > log.moveDynamicMesh 2>&1) && [ -d "$full/$T" ] \
     && pass "serial run 0 -> $T" \
@@ -84,21 +90,24 @@ grep -Eq "reduced centres read from \"?$T1/uniform/rbfQuaternionState" "$split/l
     && pass "restart log: reduced centres read back" \
     || fail "restart log does not say the reduced centres were read"
 
-moveParallel "$para" log.moveDynamicMesh && (cd "$para" && reconstructPar > log.reconstructPar 2>&1) \
-    && [ -d "$para/$T" ] && pass "2 processors 0 -> $T" \
-    || { fail "parallel run (see $para)"; grep -A6 FATAL "$para/log.moveDynamicMesh" | head; }
+for p in "$para" "$para3"
+do
+    moveParallel "$p" log.moveDynamicMesh && (cd "$p" && reconstructPar > log.reconstructPar 2>&1) \
+        && [ -d "$p/$T" ] && pass "$(basename "$p") 0 -> $T" \
+        || { fail "parallel run (see $p)"; grep -A6 FATAL "$p/log.moveDynamicMesh" | head; }
+done
 
 (cd "$full" && checkMesh -latestTime > log.checkMesh.latestTime 2>&1)
 grep -q "^Mesh OK\." "$full/log.checkMesh.latestTime" \
     && pass "checkMesh clean at $T degrees" || fail "checkMesh at $T degrees"
 
 PYTHONPATH="$RBFQ_TOP/tests/integration" /usr/bin/python3 - \
-    "$full" "$split" "$para" "$T" <<'PYEOF' \
-    && pass "walls exact, restart and 2 processors equal the serial run" \
+    "$full" "$split" "$para" "$para3" "$T" <<'PYEOF' \
+    && pass "walls exact, restart and 2 and 3 processors equal the serial run" \
     || fail "point checks"
 import sys
 from foamPoints import read_points, max_difference, patch_points, rotated
-full, split, para, T = sys.argv[1:]
+full, split, para, para3, T = sys.argv[1:]
 T = int(T)
 x0 = read_points(full + '/constant/polyMesh/points')
 xf = read_points('%s/%d/polyMesh/points' % (full, T))
@@ -112,7 +121,8 @@ ok &= e < 1e-9
 moved = max_difference(x0, xf)/size
 print('  largest displacement / size: %.3f' % moved)
 ok &= moved > 0.1
-for name, case, tol in (('restart', split, 1e-12), ('2 processors', para, 1e-9)):
+for name, case, tol in (('restart', split, 1e-12), ('2 processors', para, 1e-9),
+                        ('3 processors', para3, 1e-9)):
     d = max_difference(xf, read_points('%s/%d/polyMesh/points' % (case, T)))/size
     print('  %s: max |difference| / size = %.2e' % (name, d))
     ok &= d < tol
