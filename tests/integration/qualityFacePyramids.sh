@@ -43,28 +43,6 @@ blockMesh > log.blockMesh 2>&1 || { fail "blockMesh"; finish; }
 
 table=postProcessing/quality/0/meshQualityMetrics.dat
 
-# A column of the table by its header name, at time t ("none" if absent)
-column()
-{
-    awk -v name="$1" -v t="$2" '
-        /^#/ { sub(/^#/, ""); if ($1 == "Time") for (i = 1; i <= NF; i++) col[$i] = i; next }
-        $1 == t && (name in col) { v = $(col[name]) }
-        END { print (v == "" ? "none" : v) }' "$table"
-}
-
-# checkMesh's counts at time t: "wrongPyramids negativeVolumes"
-checkMeshCounts()
-{
-    checkMesh -time "$1" > "log.checkMesh.$1" 2>&1
-    local p v
-    p="$(sed -n 's/.*Error in face pyramids: \([0-9]*\) faces.*/\1/p' "log.checkMesh.$1" | head -1)"
-    v="$(sed -n \
-        -e 's/.*Zero or negative cell volume detected for \([0-9]*\) cells.*/\1/p' \
-        -e 's/.*Number of negative volume cells: \([0-9]*\).*/\1/p' \
-        "log.checkMesh.$1" | head -1)"
-    echo "${p:-0} ${v:-0}"
-}
-
 if moveDynamicMesh > log.moveDynamicMesh 2>&1 && grep -q "^End" log.moveDynamicMesh
 then
     pass "O-grid: the run to 40 degrees"
