@@ -304,35 +304,13 @@ void Foam::rbfQuaternionMotionSolver::solve()
     }
 
     // The moved mesh must be valid: never move it silently into inverted
-    // cells
+    // cells (rbfQuaternionMotionSolverCheck.C)
+    scalar checkTime = -1;
     if (checkMotion_ != "none")
     {
-        const tmp<pointField> tnewPoints(curPoints());
-        if (mesh().checkMeshMotion(tnewPoints(), false))
-        {
-            if (checkMotion_ == "stop")
-            {
-                FatalErrorInFunction
-                    << "rbfQuaternion: at time " << mesh().time().timeName()
-                    << " the motion gives an invalid mesh (inverted cells,"
-                    << " negative face areas or face pyramids, or faces more"
-                    << " than 90 degrees non-orthogonal)." << nl
-                    << "The mesh has not been moved.  This boundary motion is"
-                    << " beyond what these settings can follow: try method"
-                    << " rigidMotionRbf (large rotations, several bodies), a"
-                    << " larger supportRadius or a smoother kernel (e.g."
-                    << " WendlandC2)." << nl
-                    << "(checkMotion stop; 'warn' reports and goes on.)" << nl
-                    << exit(FatalError);
-            }
-            WarningInFunction
-                << "rbfQuaternion: at time " << mesh().time().timeName()
-                << " the motion gives an invalid mesh (inverted cells,"
-                << " negative face areas or face pyramids, or faces more than"
-                << " 90 degrees non-orthogonal); run checkMesh on it."
-                << " (checkMotion stop ends the run before such a mesh is"
-                << " used.)" << endl;
-        }
+        const clockTime checkTimer;
+        checkMovedMesh(curPoints());
+        checkTime = checkTimer.elapsedTime();
     }
 
     ++nSteps_;
@@ -347,8 +325,13 @@ void Foam::rbfQuaternionMotionSolver::solve()
            ).c_str()
         << ", evaluate " << sig(timings.evaluate).c_str()
         << " s, blend " << sig(timings.blend).c_str()
-        << " s, total " << sig(timer.elapsedTime()).c_str()
-        << " s, max boundary displacement "
+        << " s, total " << sig(timer.elapsedTime()).c_str() << " s"
+        << (
+               checkTime >= 0
+             ? " (check " + sig(checkTime) + " s)"
+             : std::string()
+           ).c_str()
+        << ", max boundary displacement "
         << sig(maxBoundaryDisp, 6).c_str() << endl;
 }
 

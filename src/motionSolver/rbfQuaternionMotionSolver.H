@@ -116,6 +116,21 @@ Usage
         checkMotion   | a step that gives an invalid mesh: warn, stop (FatalError, mesh not moved) or none | word | no | warn
     \endtable
 
+    checkMotion: every step, before the mesh moves, every cell and face of
+    the moved mesh is checked against polyMesh::checkMeshMotion's criteria
+    with its arithmetic (a cell volume or a face area below VSMALL, a face
+    pyramid below -SMALL, a face more than 90 degrees non-orthogonal), in
+    one pass over the cells and faces and one reduction
+    (rbfQuaternionMotionSolverCheck.C).  The warning or the FatalError
+    names the time and counts the invalid cells, the wrong face pyramids
+    (as checkMesh counts them), the faces of zero area and the faces more
+    than 90 degrees non-orthogonal.  checkMesh's other checks (aspect
+    ratio, skewness, ...) are not part of it, as they are not of
+    checkMeshMotion.  With the debug switch (DebugSwitches { rbfQuaternion
+    1; } and libs ("librbfQuaternion.so") in system/controlDict) every step
+    runs checkMeshMotion as well, logs both verdicts and times and stops
+    if they differ.
+
     Kernels: global (shapeParameter): Gaussian, multiquadric,
     inverseQuadratic, inverseMultiquadric, exponential, thinPlateSpline;
     compact (supportRadius): WendlandC0, WendlandC2, WendlandC4, WendlandC6,
@@ -126,13 +141,16 @@ Usage
     or ill-conditioned RBF system stops with the condition estimate and the
     remedies, before the mesh moves.
 
-    Log: one line at set-up (centres, set-up time), one per step:
+    Log: one line at set-up (centres, set-up time), one per step, the time
+    of the motion check among the total's:
     \verbatim
     rbfQuaternion: step 12: solve 0.0021 s, evaluate 0.035 s, blend ...
+        ..., total 0.041 s (check 0.0032 s), max boundary displacement ...
     \endverbatim
 
 SourceFiles
     rbfQuaternionMotionSolver.C
+    rbfQuaternionMotionSolverCheck.C
     rbfQuaternionMotionSolverRead.C
     rbfQuaternionMotionSolverSetUp.C
 
@@ -250,6 +268,10 @@ class rbfQuaternionMotionSolver
 
         //- Read checkMotion
         void readCheckMotion();
+
+        //- Check the mesh of the moved points (checkMotion warn or stop:
+        //  a warning or a FatalError with the failures' counts)
+        void checkMovedMesh(const pointField& newPoints) const;
 
         //- Read the patch selections and motions
         void readPatches();

@@ -1,0 +1,303 @@
+/*---------------------------------------------------------------------------*\
+  rbfQuaternion: RBF/quaternion mesh motion for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License version 3 or later.
+
+Description
+    The check of every step's moved mesh (checkMotion warn | stop).
+
+    The verdict is polyMesh::checkMeshMotion's, on every cell and face, with
+    its arithmetic: a cell volume below VSMALL, a face area below VSMALL, a
+    face pyramid below -SMALL (checkFacePyramids: face centre and area
+    normal as face::centre and face::areaNormal give them, apex the cell
+    centre) or a face more than 90 degrees non-orthogonal (internal and
+    coupled faces, primitiveMeshTools::faceOrthogonality <= SMALL).  The
+    geometry of the moved points is OpenFOAM's own (the face centres and
+    areas, cell centres and volumes of checkMeshMotion, checkMesh and
+    fvMesh).  What it leaves out is only checkMeshMotion's overhead: the
+    face geometry computed twice more for the face pyramids of triangles,
+    the statistics (minima, maxima, average non-orthogonality) and their
+    eleven reductions, the per-face master flags.  On a valid mesh the
+    whole check is one pass over the cells and one over the faces, and one
+    reduction.  Only when something fails is the mesh passed over again to
+    count the invalid cells for the message.
+
+    With the class's debug switch on (DebugSwitches { rbfQuaternion 1; }
+    in system/controlDict, the library loaded with libs there), every step
+    also runs checkMeshMotion, logs both verdicts and times, and stops if
+    they differ.
+
+\*---------------------------------------------------------------------------*/
+
+#include "rbfQuaternionMotionSolver.H"
+#include "rbfqFoamMessages.H"
+#include "coupledPolyPatch.H"
+#include "primitiveMeshTools.H"
+#include "syncTools.H"
+#include "clockTime.H"
+
+#include <type_traits>
+#include <vector>
+
+// * * * * * * * * * * * * * * Local Definitions * * * * * * * * * * * * * //
+
+namespace
+{
+
+// primitiveMesh keeps the geometry of given points protected: reach the very
+// functions that checkMeshMotion calls through a using-declaration
+struct MovedGeometry
+:
+    public Foam::primitiveMesh
+{
+    using primitiveMesh::makeFaceCentresAndAreas;
+    using primitiveMesh::makeCellCentresAndVols;
+};
+
+
+// Failures by kind: cells of non-positive volume, wrongly oriented face
+// pyramids (checkMesh's count: per face and side), faces of zero area,
+// faces more than 90 degrees non-orthogonal (a coupled face once)
+enum failureKind { VOLUME, PYRAMID, AREA, NONORTHO, NKINDS };
+
+// The flags of a cell that fails
+enum cellFlag : unsigned char { BADVOLUME = 1, BADPYRAMID = 2 };
+
+
+// One pass over the cells and faces: the failures of each kind, and in
+// badCell (all 0 on entry) the flags of the cells that fail
+Foam::labelList countFailures
+(
+    const Foam::polyMesh& mesh,
+    const Foam::pointField& p,
+    const Foam::vectorField& fCtrs,
+    const Foam::vectorField& fAreas,
+    const Foam::vectorField& cellCtrs,
+    const Foam::scalarField& cellVols,
+    const Foam::pointField& nbrCellCtrs,
+    std::vector<unsigned char>& badCell
+)
+{
+    using namespace Foam;
+
+    labelList n(NKINDS, Zero);
+
+    forAll(cellVols, celli)
+    {
+        if (cellVols[celli] < VSMALL)
+        {
+            ++n[VOLUME];
+            badCell[celli] |= BADVOLUME;
+        }
+    }
+
+    const faceList& faces = mesh.faces();
+    const labelList& own = mesh.faceOwner();
+    const labelList& nei = mesh.faceNeighbour();
+    const label nInternal = mesh.nInternalFaces();
+
+    // checkFacePyramids' pyramid of a face and a cell centre: (1/3) N.(c - C)
+    // with the face's area normal N and centre C as face::areaNormal and
+    // face::centre give them.  For a triangle these are fAreas and fCtrs
+    // exactly.  For other faces fAreas is face::areaNormal's sum (the same
+    // triangles about the average point, halved at the end instead of term
+    // by term: an exact scaling) when the geometry is computed in scalar
+    // itself; the centre is computed otherwise, so it is recomputed
+    constexpr bool sameNormal = std::is_same<solveScalar, scalar>::value;
+    point C;
+    vector N;
+    auto pyramidBase = [&](const label facei)
+    {
+        const face& f = faces[facei];
+        if (f.size() == 3)
+        {
+            C = fCtrs[facei];
+            N = fAreas[facei];
+        }
+        else
+        {
+            C = f.centre(p);
+            N = sameNormal ? fAreas[facei] : f.areaNormal(p);
+        }
+    };
+    auto wrongPyramid = [&](const label celli, const scalar sign)
+    {
+        if (sign*((1.0/3.0)*(N & (cellCtrs[celli] - C))) < -SMALL)
+        {
+            ++n[PYRAMID];
+            badCell[celli] |= BADPYRAMID;
+        }
+    };
+
+    for (label facei = 0; facei < nInternal; ++facei)
+    {
+        const vector& S = fAreas[facei];
+        if (mag(S) < VSMALL)
+        {
+            ++n[AREA];
+        }
+        pyramidBase(facei);
+        wrongPyramid(own[facei], -1);
+        wrongPyramid(nei[facei], 1);
+        if
+        (
+            primitiveMeshTools::faceOrthogonality
+            (
+                cellCtrs[own[facei]], cellCtrs[nei[facei]], S
+            )
+         <= SMALL
+        )
+        {
+            ++n[NONORTHO];
+        }
+    }
+
+    for (const polyPatch& pp : mesh.boundaryMesh())
+    {
+        const bool coupled = pp.coupled();
+        const bool master =
+            coupled && refCast<const coupledPolyPatch>(pp).owner();
+
+        forAll(pp, i)
+        {
+            const label facei = pp.start() + i;
+            const vector& S = fAreas[facei];
+
+            // A coupled face counts once (on its owner side), as in serial
+            if (mag(S) < VSMALL && (master || !coupled))
+            {
+                ++n[AREA];
+            }
+            pyramidBase(facei);
+            wrongPyramid(own[facei], -1);
+            if
+            (
+                master
+             && primitiveMeshTools::faceOrthogonality
+                (
+                    cellCtrs[own[facei]], nbrCellCtrs[facei - nInternal], S
+                )
+             <= SMALL
+            )
+            {
+                ++n[NONORTHO];
+            }
+        }
+    }
+
+    return n;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::rbfQuaternionMotionSolver::checkMovedMesh
+(
+    const pointField& newPoints
+) const
+{
+    const polyMesh& m = mesh();
+    clockTime timer;
+
+    vectorField fCtrs(m.nFaces());
+    vectorField fAreas(m.nFaces());
+    (m.*(&MovedGeometry::makeFaceCentresAndAreas))(newPoints, fCtrs, fAreas);
+
+    vectorField cellCtrs(m.nCells());
+    scalarField cellVols(m.nCells());
+    (m.*(&MovedGeometry::makeCellCentresAndVols))
+    (
+        fCtrs, fAreas, cellCtrs, cellVols
+    );
+
+    // The cell centres across coupled (processor) faces
+    pointField nbrCellCtrs;
+    syncTools::swapBoundaryCellPositions(m, cellCtrs, nbrCellCtrs);
+
+    std::vector<unsigned char> badCell(m.nCells(), 0);
+    labelList n
+    (
+        countFailures
+        (
+            m, newPoints, fCtrs, fAreas, cellCtrs, cellVols, nbrCellCtrs,
+            badCell
+        )
+    );
+    const label nFailures = returnReduce
+    (
+        n[VOLUME] + n[PYRAMID] + n[AREA] + n[NONORTHO],
+        sumOp<label>()
+    );
+
+    if (debug)
+    {
+        const scalar leanTime = timer.elapsedTime();
+        clockTime fullTimer;
+        const bool full = m.checkMeshMotion(newPoints, false);
+        const scalar fullTime = fullTimer.elapsedTime();
+        Info<< "rbfQuaternion: check at time " << m.time().timeName()
+            << ": invalid " << (nFailures > 0) << " in "
+            << sig(leanTime).c_str() << " s; checkMeshMotion: invalid "
+            << full << " in " << sig(fullTime).c_str() << " s" << endl;
+        if (full != (nFailures > 0))
+        {
+            FatalErrorInFunction
+                << "rbfQuaternion: at time " << m.time().timeName()
+                << " the motion check (" << nFailures << " failures) and"
+                << " polyMesh::checkMeshMotion (invalid " << full << ")"
+                << " disagree." << nl << exit(FatalError);
+        }
+    }
+
+    if (nFailures == 0)
+    {
+        return;
+    }
+
+    // The invalid cells, and those with a wrong face pyramid
+    label nBadCells = 0;
+    label nPyramidCells = 0;
+    for (const unsigned char flags : badCell)
+    {
+        nBadCells += (flags != 0);
+        nPyramidCells += ((flags & BADPYRAMID) != 0);
+    }
+    n.append(nBadCells);
+    n.append(nPyramidCells);
+    Pstream::listCombineGather(n, plusEqOp<label>());
+    Pstream::listCombineScatter(n);
+
+    OStringStream what;
+    what<< "at time " << m.time().timeName()
+        << " the motion gives an invalid mesh: " << n[NKINDS]
+        << " invalid cells (" << n[VOLUME] << " of zero or negative volume, "
+        << n[NKINDS + 1] << " with wrongly oriented face pyramids), "
+        << n[PYRAMID] << " wrongly oriented face pyramids, " << n[AREA]
+        << " faces of zero area, " << n[NONORTHO]
+        << " faces more than 90 degrees non-orthogonal";
+
+    if (checkMotion_ == "stop")
+    {
+        FatalErrorInFunction
+            << "rbfQuaternion: " << what.str().c_str() << "." << nl
+            << "The mesh has not been moved.  This boundary motion is"
+            << " beyond what these settings can follow: try method"
+            << " rigidMotionRbf (large rotations, several bodies), a"
+            << " larger supportRadius or a smoother kernel (e.g."
+            << " WendlandC2)." << nl
+            << "(checkMotion stop; 'warn' reports and goes on.)" << nl
+            << exit(FatalError);
+    }
+
+    WarningInFunction
+        << "rbfQuaternion: " << what.str().c_str()
+        << "; run checkMesh on it."
+        << " (checkMotion stop ends the run before such a mesh is used.)"
+        << endl;
+}
+
+
+// ************************************************************************* //
