@@ -251,6 +251,14 @@ class rbfQuaternionMotionSolver
         //  or none
         word checkMotion_ = "warn";
 
+        //- The motion check's geometry of the moved mesh (face centres and
+        //  areas, cell centres and volumes), kept from step to step: fresh
+        //  memory every step costs up to a third of the check (page faults)
+        vectorField checkFaceCentres_;
+        vectorField checkFaceAreas_;
+        vectorField checkCellCentres_;
+        scalarField checkCellVolumes_;
+
         //- Steps done
         label nSteps_ = 0;
 
@@ -271,7 +279,7 @@ class rbfQuaternionMotionSolver
 
         //- Check the mesh of the moved points (checkMotion warn or stop:
         //  a warning or a FatalError with the failures' counts)
-        void checkMovedMesh(const pointField& newPoints) const;
+        void checkMovedMesh(const pointField& newPoints);
 
         //- Read the patch selections and motions
         void readPatches();

@@ -15,13 +15,14 @@ Description
     coupled faces, primitiveMeshTools::faceOrthogonality <= SMALL).  The
     geometry of the moved points is OpenFOAM's own (the face centres and
     areas, cell centres and volumes of checkMeshMotion, checkMesh and
-    fvMesh).  What it leaves out is only checkMeshMotion's overhead: the
-    face geometry computed twice more for the face pyramids of triangles,
-    the statistics (minima, maxima, average non-orthogonality) and their
-    eleven reductions, the per-face master flags.  On a valid mesh the
-    whole check is one pass over the cells and one over the faces, and one
-    reduction.  Only when something fails is the mesh passed over again to
-    count the invalid cells for the message.
+    fvMesh).  What it leaves out is checkMeshMotion's overhead only: the
+    face centre and area normal computed again for each side's face
+    pyramid (here: not at all for a triangle, the centre once for other
+    faces), the statistics (minima, maxima, average non-orthogonality)
+    with their eleven reductions, the per-face master flags.  On a valid
+    mesh the whole check is one pass over the cells and one over the faces,
+    and one reduction; when something fails, the cells flagged in that
+    pass are counted and all counts reduced for the message.
 
     With the class's debug switch on (DebugSwitches { rbfQuaternion 1; }
     in system/controlDict, the library loaded with libs there), every step
@@ -197,25 +198,38 @@ Foam::labelList countFailures
 void Foam::rbfQuaternionMotionSolver::checkMovedMesh
 (
     const pointField& newPoints
-) const
+)
 {
     const polyMesh& m = mesh();
     clockTime timer;
 
-    vectorField fCtrs(m.nFaces());
-    vectorField fAreas(m.nFaces());
-    (m.*(&MovedGeometry::makeFaceCentresAndAreas))(newPoints, fCtrs, fAreas);
+    vectorField& fCtrs = checkFaceCentres_;
+    vectorField& fAreas = checkFaceAreas_;
+    vectorField& cellCtrs = checkCellCentres_;
+    scalarField& cellVols = checkCellVolumes_;
+    fCtrs.setSize(m.nFaces());
+    fAreas.setSize(m.nFaces());
+    cellCtrs.setSize(m.nCells());
+    cellVols.setSize(m.nCells());
 
-    vectorField cellCtrs(m.nCells());
-    scalarField cellVols(m.nCells());
+    (m.*(&MovedGeometry::makeFaceCentresAndAreas))(newPoints, fCtrs, fAreas);
     (m.*(&MovedGeometry::makeCellCentresAndVols))
     (
         fCtrs, fAreas, cellCtrs, cellVols
     );
 
-    // The cell centres across coupled (processor) faces
+    // The cell centres across coupled (processor) faces: a collective
+    // exchange in parallel
+    bool coupled = Pstream::parRun();
+    for (const polyPatch& pp : m.boundaryMesh())
+    {
+        coupled = coupled || pp.coupled();
+    }
     pointField nbrCellCtrs;
-    syncTools::swapBoundaryCellPositions(m, cellCtrs, nbrCellCtrs);
+    if (coupled)
+    {
+        syncTools::swapBoundaryCellPositions(m, cellCtrs, nbrCellCtrs);
+    }
 
     std::vector<unsigned char> badCell(m.nCells(), 0);
     labelList n
