@@ -21,7 +21,8 @@
 # 2. The same with checkMotion stop: a FatalError at that first invalid
 #    time, with the counts, and no time written from then on.
 # 3. checkMotion none: no check, no check time in the log line.
-# 4. The O-grid on 2 processors: the same warnings at the same times.
+# 4. The O-grid on 2 processors: the same warnings at the same times; with
+#    checkMotion stop both processors stop there, nothing written.
 # 5. 3D, tetrahedra (cases/box3D, rbf, Wendland C0, supportRadius 1, 2
 #    degrees per step): the counts are checkMesh's at the first invalid
 #    time and at the last, the verdicts checkMeshMotion's at every step,
@@ -275,6 +276,26 @@ parCase="$top/ogridParallel"
 ogridCase "$parCase" warn 5 || finish
 cd "$parCase" || exit 1
 parallelAgrees O-grid 50 "$warnCase"
+
+# checkMotion stop on 2 processors: every processor stops at that time
+# with the global counts, and none writes it
+parStop="$top/ogridParallelStop"
+ogridCase "$parStop" stop 5 || finish
+cd "$parStop" || exit 1
+foamDictionary system/controlDict -entry DebugSwitches -remove > /dev/null 2>&1
+decomposePar > log.decomposePar 2>&1
+mpirun -np 2 moveDynamicMesh -parallel > log.moveDynamicMesh 2>&1 \
+    && fail "stop, 2 processors: moveDynamicMesh succeeded"
+latest="$(foamListTimes -processor -latestTime 2>/dev/null | tail -1)"
+if [ "$(warnings log.moveDynamicMesh | sort -u)" = "$firstWarning" ] \
+    && [ "$(grep -c "The mesh has not been moved" log.moveDynamicMesh)" -eq 2 ] \
+    && awk -v l="$latest" -v f="$first" 'BEGIN { exit !(f - l > 0.05 && f - l < 0.15) }'
+then
+    pass "stop, 2 processors: both stop at $first with the serial counts," \
+        "last time written $latest"
+else
+    fail "stop, 2 processors: (see $PWD/log.moveDynamicMesh; latest time '$latest')"
+fi
 
 #------------------------------------------------------------------------------
 # 5. 3D: tetrahedra
