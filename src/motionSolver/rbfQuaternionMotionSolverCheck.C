@@ -59,8 +59,11 @@ struct MovedGeometry
 
 // Failures by kind: cells of non-positive volume, wrongly oriented face
 // pyramids (checkMesh's count: per face and side), faces of zero area,
-// faces more than 90 degrees non-orthogonal (a coupled face once)
-enum failureKind { VOLUME, PYRAMID, AREA, NONORTHO, NKINDS };
+// faces more than 90 degrees non-orthogonal (a coupled face counted on its
+// owner side), and these two on the other side of a coupled face (part of
+// the verdict, as in checkMeshMotion, which checks both sides, but not of
+// the counts)
+enum failureKind { VOLUME, PYRAMID, AREA, NONORTHO, OTHERSIDE, NKINDS };
 
 // The flags of a cell that fails
 enum cellFlag : unsigned char { BADVOLUME = 1, BADPYRAMID = 2 };
@@ -166,15 +169,16 @@ Foam::labelList countFailures
             const vector& S = fAreas[facei];
 
             // A coupled face counts once (on its owner side), as in serial
-            if (mag(S) < VSMALL && (master || !coupled))
+            const label counted = (master || !coupled) ? AREA : OTHERSIDE;
+            if (mag(S) < VSMALL)
             {
-                ++n[AREA];
+                ++n[counted];
             }
             pyramidBase(facei);
             wrongPyramid(own[facei], -1);
             if
             (
-                master
+                coupled
              && primitiveMeshTools::faceOrthogonality
                 (
                     cellCtrs[own[facei]], nbrCellCtrs[facei - nInternal], S
@@ -182,7 +186,7 @@ Foam::labelList countFailures
              <= SMALL
             )
             {
-                ++n[NONORTHO];
+                ++n[master ? NONORTHO : OTHERSIDE];
             }
         }
     }
@@ -242,7 +246,7 @@ void Foam::rbfQuaternionMotionSolver::checkMovedMesh
     );
     const label nFailures = returnReduce
     (
-        n[VOLUME] + n[PYRAMID] + n[AREA] + n[NONORTHO],
+        n[VOLUME] + n[PYRAMID] + n[AREA] + n[NONORTHO] + n[OTHERSIDE],
         sumOp<label>()
     );
 
