@@ -96,9 +96,9 @@ warnings()
     sed -n 's/.*rbfQuaternion: at time \([-0-9.e+]*\) the motion gives an invalid mesh: \([0-9]*\) invalid cells (\([0-9]*\) of zero or negative volume, \([0-9]*\) with wrongly oriented face pyramids), \([0-9]*\) wrongly oriented face pyramids, \([0-9]*\) faces of zero area, \([0-9]*\) faces more than 90 degrees non-orthogonal.*/\1 \2 \3 \4 \5 \6 \7/p' "$1"
 }
 
-# checkMesh's counts at time $1 in the current case:
+# checkMesh's error counts at time $1 in the current case:
 #   pyramids volumes nonOrthogonal
-checkMeshCounts()
+checkMeshErrors()
 {
     checkMesh -time "$1" > "log.checkMesh.$1" 2>&1
     local p v o
@@ -177,7 +177,7 @@ nBad=0; nTimes=0; first=""
 for t in $(foamListTimes 2>/dev/null)
 do
     nTimes=$((nTimes + 1))
-    read -r cp cv co <<< "$(checkMeshCounts "$t")"
+    read -r cp cv co <<< "$(checkMeshErrors "$t")"
     w="$(awk -v t="$t" '$1 == t' warnings.txt)"
     if [ -n "$w" ]
     then
@@ -336,7 +336,7 @@ then
     nBad=0
     for t in $boxFirst $boxLast
     do
-        read -r cp cv co <<< "$(checkMeshCounts "$t")"
+        read -r cp cv co <<< "$(checkMeshErrors "$t")"
         read -r _ cells vol pyrCells pyr area ortho <<< "$(awk -v t="$t" '$1 == t' warnings.txt)"
         if [ "$cp" != "$pyr" ] || [ "$cv" != "$vol" ] || [ "$co" != "$ortho" ]
         then
@@ -347,7 +347,7 @@ then
     done
     prev=$((boxFirst - 1))
     if [ "$n" -eq 18 ] && [ -n "$boxFirst" ] && [ "$nBad" -eq 0 ] \
-        && [ "$(checkMeshCounts "$prev")" = "0 0 0" ]
+        && [ "$(checkMeshErrors "$prev")" = "0 0 0" ]
     then
         pass "3D: verdicts checkMeshMotion's at all 18 steps; counts checkMesh's" \
             "at the first invalid time $boxFirst and at $boxLast, none at $prev"
