@@ -240,6 +240,7 @@ void rbfq::ReducedInterpolator::select(const Eigen::MatrixXd& values)
     std::vector<int> good;
     std::unique_ptr<RbfInterpolator> goodRbf;
     Eigen::MatrixXd e, goodE;
+    double goodError = 0;
     std::string stop;
 
     while (true)
@@ -264,6 +265,7 @@ void rbfq::ReducedInterpolator::select(const Eigen::MatrixXd& values)
 
         const Eigen::VectorXd err = pointErrors(e, scale);
         const double worst = err.maxCoeff();
+        goodError = worst;
         const int size = static_cast<int>(current.size());
         if (worst <= reduction_.tolerance || size >= n)
         {
@@ -337,7 +339,7 @@ void rbfq::ReducedInterpolator::select(const Eigen::MatrixXd& values)
 
     selected_ = good;
     errors_ = goodE;
-    error_ = pointErrors(goodE, scale).maxCoeff();
+    error_ = goodError;
     install(std::move(goodRbf));
 
     std::ostringstream msg;
