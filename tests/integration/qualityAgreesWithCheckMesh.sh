@@ -48,34 +48,12 @@ prepare()
 # agree dir name: the counts at every time, and the first invalid time
 agree()
 {
-    local dir="$1" name="$2" t cp cv fp fv fi_ nBad=0 nTimes=0
-    local firstCheckMesh="" firstFunctionObject="" firstCounts=""
+    local dir="$1" name="$2"
     (cd "$dir" && rm -f ABORT && moveDynamicMesh > log.moveDynamicMesh 2>&1) \
         || { fail "$name: moveDynamicMesh (see $dir/log.moveDynamicMesh)"; return; }
     cd "$dir" || return
     table=postProcessing/quality/0/meshQualityMetrics.dat
-    for t in $(foamListTimes -withZero 2>/dev/null)
-    do
-        read -r cp cv <<< "$(checkMeshCounts "$t")"
-        fp="$(column wrongPyramids "$t")"
-        fv="$(column inverted "$t")"
-        fi_="$(column invalid "$t")"
-        nTimes=$((nTimes + 1))
-        if [ "$cp" != "$fp" ] || [ "$cv" != "$fv" ]
-        then
-            nBad=$((nBad + 1))
-            echo "    $name, time $t: checkMesh pyramids $cp volumes $cv," \
-                "function object wrongPyramids $fp inverted $fv"
-        fi
-        if [ -z "$firstCheckMesh" ] && { [ "$cp" -gt 0 ] || [ "$cv" -gt 0 ]; }
-        then
-            firstCheckMesh="$t"; firstCounts="$cp face pyramids, $cv volumes"
-        fi
-        if [ -z "$firstFunctionObject" ] && [ "$fi_" != none ] && [ "$fi_" -gt 0 ]
-        then
-            firstFunctionObject="$t"
-        fi
-    done
+    compareTimes "$name"
     cd - > /dev/null || return
     [ "$nBad" -eq 0 ] \
         && pass "$name: counts agree at all $nTimes times" \

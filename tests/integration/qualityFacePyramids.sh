@@ -51,31 +51,7 @@ else
 fi
 
 # Every written time: the counts agree; the first invalid times agree
-firstCheckMesh=""; firstFunctionObject=""; nBad=0; nTimes=0
-for t in $(foamListTimes -withZero 2>/dev/null)
-do
-    read -r cp cv <<< "$(checkMeshCounts "$t")"
-    fp="$(column wrongPyramids "$t")"
-    fv="$(column inverted "$t")"
-    fi_="$(column invalid "$t")"
-    nTimes=$((nTimes + 1))
-    if [ "$cp" != "$fp" ] || [ "$cv" != "$fv" ]
-    then
-        nBad=$((nBad + 1))
-        echo "    time $t: checkMesh pyramids $cp volumes $cv," \
-            "function object wrongPyramids $fp inverted $fv"
-    fi
-    if [ -z "$firstCheckMesh" ] && { [ "$cp" -gt 0 ] || [ "$cv" -gt 0 ]; }
-    then
-        firstCheckMesh="$t"
-        firstCounts="$cp face pyramids, $cv volumes"
-    fi
-    if [ -z "$firstFunctionObject" ] && [ "$fi_" != none ] && [ "$fi_" -gt 0 ]
-    then
-        firstFunctionObject="$t"
-        firstRow="wrongPyramids $fp, inverted $fv, invalid $fi_"
-    fi
-done
+compareTimes
 
 if [ "$nTimes" -ge 30 ] && [ "$nBad" -eq 0 ]
 then
