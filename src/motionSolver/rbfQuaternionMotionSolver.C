@@ -120,10 +120,9 @@ void Foam::rbfQuaternionMotionSolver::solve()
     forAll(movingPatchIDs_, m)
     {
         bool finite = true;
+        localPatchDisp[m] = patchDisplacement(m);
         if (patchMotions_.set(m))
         {
-            localPatchDisp[m] = patchDisplacement(m);
-
             // A solid-body motion moves the gathered surface directly
             const tmp<pointField> tsp
             (
@@ -137,19 +136,6 @@ void Foam::rbfQuaternionMotionSolver::solve()
         }
         else
         {
-            // The condition's own values, not the internal field: at a
-            // point the patch shares with another patch the internal field
-            // holds the value of whichever patch OpenFOAM evaluated last
-            // (the order of constant/polyMesh/boundary), so a static patch
-            // after this one would hold the shared points fixed
-            localPatchDisp[m] = static_cast<const vectorField&>
-            (
-                refCast<const valuePointPatchVectorField>
-                (
-                    pointDisplacement_.boundaryField()[movingPatchIDs_[m]]
-                )
-            );
-
             // A condition's values are local: gather them
             List<pointField> procDisp(nProcs);
             procDisp[myProc] = localPatchDisp[m];

@@ -336,7 +336,9 @@ class rbfQuaternionMotionSolver
         //- A point in the plane of a 2D case (the position itself in 3D)
         point project(const point& p) const;
 
-        //- Displacement of the points of moving patch m (local patch points)
+        //- Displacement of the points of moving patch m (local patch
+        //  points): its solid-body motion, or its condition's values in
+        //  pointDisplacement (evaluated by solve)
         tmp<vectorField> patchDisplacement(const label m) const;
 
         //- No copy construct

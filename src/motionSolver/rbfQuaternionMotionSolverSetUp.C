@@ -21,6 +21,7 @@ Description
 #include "symmetryPolyPatch.H"
 #include "coupledPolyPatch.H"
 #include "PatchTools.H"
+#include "valuePointPatchFields.H"
 #include "CentreMerge.H"
 
 #include <functional>
@@ -45,21 +46,33 @@ Foam::point Foam::rbfQuaternionMotionSolver::project(const point& p) const
 Foam::tmp<Foam::vectorField>
 Foam::rbfQuaternionMotionSolver::patchDisplacement(const label m) const
 {
-    const polyPatch& pp = mesh().boundaryMesh()[movingPatchIDs_[m]];
-    const labelList& meshPoints = pp.meshPoints();
-    const pointField localPoints0(points0(), meshPoints);
-
     if (patchMotions_.set(m))
     {
+        const labelList& meshPoints =
+            mesh().boundaryMesh()[movingPatchIDs_[m]].meshPoints();
+        const pointField localPoints0(points0(), meshPoints);
         return
             transformPoints(patchMotions_[m].transformation(), localPoints0)
           - localPoints0;
     }
 
-    // From the patch's condition in pointDisplacement (evaluated by solve)
+    // The condition's own values (evaluated by solve), not the internal
+    // field: at a point the patch shares with another patch the internal
+    // field holds the value of whichever patch OpenFOAM evaluated last (the
+    // order of constant/polyMesh/boundary), so a static patch after this
+    // one would hold the shared points fixed
     return tmp<vectorField>
     (
-        new vectorField(pointDisplacement_.primitiveField(), meshPoints)
+        new vectorField
+        (
+            static_cast<const vectorField&>
+            (
+                refCast<const valuePointPatchVectorField>
+                (
+                    pointDisplacement_.boundaryField()[movingPatchIDs_[m]]
+                )
+            )
+        )
     );
 }
 
