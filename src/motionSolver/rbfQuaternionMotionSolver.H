@@ -35,7 +35,15 @@ Description
         several bodies moving differently, bodies beside fixed walls.  It
         keeps the branch of every boundary rotation from step to step and
         writes it with every time to <time>/uniform/rbfQuaternionState, read
-        back when a run starts from that time (restart).
+        back when a run starts from that time (restart).  Within
+        rotationTaper of another body that turns differently (a slat or a
+        flap beside the main element, a body against a fixed wall), each
+        boundary point hands the interpolation only a share of its
+        rotation, with the translation that keeps its own motion exact,
+        falling smoothly to a pure translation at the other body's wall:
+        rotation data that jump across a narrow gap would make the RBF fit
+        oscillate and, times the lever arm, throw cells far from the bodies
+        (rotationTaper 0 turns this off).
 
     Every step:
       - the motion of each moving patch is taken from its solid-body motion
@@ -138,6 +146,7 @@ Usage
         maxCentres    | most centres the selection takes   | label  | no  | 4000
         correctionRadius | reach of the wall correction    | scalar | no  | a quarter of the moving patches' extent
         correctionNeighbours | boundary points per correction stencil | label | no | 8
+        rotationTaper | rigidMotionRbf: reach of the rotations' taper near another body that turns differently (0: none) | scalar | no | a quarter of the moving patches' extent
         checkMotion   | a step that gives an invalid mesh: warn, stop (FatalError, mesh not moved) or none | word | no | warn
     \endtable
 

@@ -28,7 +28,7 @@ void Foam::rbfQuaternionMotionSolver::checkKeywords() const
         "weightShapeParameter", "hybridBlend", "checkMotion",
         "reduction", "reductionTolerance", "reselectTolerance",
         "minCentres", "maxCentres", "correctionRadius",
-        "correctionNeighbours"
+        "correctionNeighbours", "rotationTaper"
     };
     wordList valid;
     for (const char* k : known)
@@ -378,6 +378,18 @@ Foam::rbfQuaternionMotionSolver::readSettings() const
         s.reduction.correctionNeighbours =
             d.getOrDefault<label>("correctionNeighbours", 8);
         s.reduction.check();
+
+        // rigidMotionRbf: the rotations' taper (negative: the default,
+        // set from the moving patches' extent at set-up)
+        s.rotationTaper = d.getOrDefault<scalar>("rotationTaper", -1);
+        if (d.found("rotationTaper") && !(s.rotationTaper >= 0))
+        {
+            throw rbfq::InputError
+            (
+                "rotationTaper",
+                "rotationTaper must be >= 0 (a length; 0: no taper)"
+            );
+        }
 
         // Hybrid weighting
         s.weight = d.getOrDefault<word>("weight", "Gaussian");

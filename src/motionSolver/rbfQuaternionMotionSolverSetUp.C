@@ -155,8 +155,8 @@ void Foam::rbfQuaternionMotionSolver::setUp()
     }
 
     // Data reduction: by default the wall correction reaches a quarter of
-    // the moving patches' extent
-    if (settings.reduction.correctionRadius <= 0)
+    // the moving patches' extent; so does rigidMotionRbf's rotation taper
+    if (settings.reduction.correctionRadius <= 0 || settings.rotationTaper < 0)
     {
         boundBox bodies;
         for (const rbfq::BoundarySurface& surface : surfaces_)
@@ -167,8 +167,15 @@ void Foam::rbfQuaternionMotionSolver::setUp()
                 bodies.add(project(point(sp(i, 0), sp(i, 1), sp(i, 2))));
             }
         }
-        settings.reduction.correctionRadius =
-            0.25*max(bodies.mag(), mergeTol);
+        const scalar quarter = 0.25*max(bodies.mag(), mergeTol);
+        if (settings.reduction.correctionRadius <= 0)
+        {
+            settings.reduction.correctionRadius = quarter;
+        }
+        if (settings.rotationTaper < 0)
+        {
+            settings.rotationTaper = quarter;
+        }
     }
 
     // Candidate centres: (projected position, rank, source, local spacing);

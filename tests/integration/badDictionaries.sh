@@ -112,6 +112,10 @@ grep -q "Gaussian" log.bad.singularSystem && grep -q "regularization" log.bad.si
     && pass "singularSystem names the kernel and the remedies" \
     || fail "singularSystem: kernel or remedies missing"
 
+badCase negativeRotationTaper "rotationTaper must be >= 0" \
+    "method|-set|rigidMotionRbf" \
+    "rotationTaper|-add|-0.1"
+
 badCase unknownMotionFunction "solidBodyMotionFunction|Unknown" \
     "movingPatches/leaf/solidBodyMotionFunction|-set|spinningMotion"
 

@@ -5,6 +5,8 @@
 #include "RigidMotionRbfMethod.H"
 #include "Twist.H"
 
+#include "turnAbout.H"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -15,21 +17,9 @@
 namespace
 {
 
-const double deg = M_PI/180;
-
-typedef Eigen::AngleAxisd AngleAxis;
-
-// A turn by angle about the line through p with the given axis
-rbfq::RigidMotion turnAbout
-(
-    const rbfq::Vec3& p,
-    const rbfq::Vec3& axis,
-    double angle
-)
-{
-    const Eigen::Quaterniond q(AngleAxis(angle, axis.normalized()));
-    return rbfq::RigidMotion(q, p - q*p);
-}
+using rbfqTest::deg;
+using rbfqTest::AngleAxis;
+using rbfqTest::turnAbout;
 
 // Two bodies (ellipses of 24 centres about b1 and b2) and an outer fixed
 // circle of radius 8, all in the plane z = 0

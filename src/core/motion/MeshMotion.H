@@ -76,7 +76,8 @@ private:
 public:
 
     //- Set up from reference centres and reference points to move.
-    //  centreBodies: the body of each centre (hybrid gapAware), or empty.
+    //  centreBodies: the body of each centre (hybrid gapAware,
+    //  rigidMotionRbf's rotation taper), or empty.
     //  Throws InputError for bad settings, NumericalError for a singular
     //  or untrustworthy RBF system.
     MeshMotion

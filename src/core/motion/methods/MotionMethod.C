@@ -19,7 +19,8 @@ rbfq::MotionSettings::MotionSettings()
     rbf(),
     weight("Gaussian"),
     weightParameters(),
-    hybridBlend("gapAware")
+    hybridBlend("gapAware"),
+    rotationTaper(0)
 {}
 
 

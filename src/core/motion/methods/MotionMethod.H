@@ -100,7 +100,11 @@ struct MotionSettings
     //  point switches to another body) or thesis (w(d) alone)
     std::string hybridBlend;
 
-    //- Defaults: hybrid, WendlandC2, Gaussian weight, gapAware
+    //- rigidMotionRbf: taper length of the rotations near a body that
+    //  turns differently (RotationTaper); 0: no taper
+    double rotationTaper;
+
+    //- Defaults: hybrid, WendlandC2, Gaussian weight, gapAware, no taper
     MotionSettings();
 };
 
@@ -131,8 +135,8 @@ struct MethodContext
     //- The settings
     const MotionSettings& settings;
 
-    //- Body of each centre (hybrid gapAware): centres of one body move
-    //  alike; empty: each centre is its own body
+    //- Body of each centre (hybrid gapAware, rigidMotionRbf's taper):
+    //  centres of one body move alike; empty: each centre is its own body
     const std::vector<int>& centreBodies;
 
     MethodContext

@@ -37,8 +37,17 @@ rbfq::RigidMotionRbfMethod::RigidMotionRbfMethod(const MethodContext& context)
         )
       : Vec3::Zero()
     ),
+    centres_(context.centres),
+    taper_
+    (
+        context.centres,
+        context.centreBodies,
+        context.settings.rotationTaper
+    ),
     omega_(context.centres.rows(), Vec3::Zero()),
     moment_(context.centres.rows(), Vec3::Zero()),
+    omegaNow_(context.centres.rows(), Vec3::Zero()),
+    alpha_(context.centres.rows(), 1.0),
     field_()
 {}
 
@@ -48,6 +57,25 @@ rbfq::RigidMotionRbfMethod::RigidMotionRbfMethod(const MethodContext& context)
 std::string rbfq::RigidMotionRbfMethod::type() const
 {
     return "rigidMotionRbf";
+}
+
+
+std::string rbfq::RigidMotionRbfMethod::description() const
+{
+    if (taper_.length() <= 0)
+    {
+        return ", no rotation taper";
+    }
+    std::size_t nNear = 0;
+    for (int j = 0; j < nCentres(); ++j)
+    {
+        nNear += taper_.nNear(j) > 0;
+    }
+    std::ostringstream os;
+    os.precision(3);
+    os  << ", rotation taper " << taper_.length() << " (" << nNear
+        << " centres near another body)";
+    return os.str();
 }
 
 
@@ -64,14 +92,39 @@ void rbfq::RigidMotionRbfMethod::solve
 
     stopWatch watch;
 
-    // The centres' twists, each on the branch closest to its last one
+    // The centres' rotation vectors, each on the branch closest to its
+    // last one, and the share of it each keeps (RotationTaper)
+    for (int j = 0; j < n; ++j)
+    {
+        omegaNow_[j] =
+            twist::rotationVector(centreMotions[j].rotation, omega_[j]);
+    }
+    taper_.shares(omegaNow_, alpha_);
+
+    // The centres' twists
     Eigen::MatrixXd xi(n, stateSize);
     for (int j = 0; j < n; ++j)
     {
         // x -> Q x + T is y -> Q y + T + Q o - o about the origin o
         const RigidMotion& m = centreMotions[j];
-        const Vec3 w(twist::rotationVector(m.rotation, omega_[j]));
-        const Vec3 t(m.translation + (m.rotation*origin_ - origin_));
+        Vec3 w(omegaNow_[j]);
+        Vec3 t(m.translation + (m.rotation*origin_ - origin_));
+        if (alpha_[j] < 1)
+        {
+            // A share of the rotation, and the translation that still
+            // takes the centre c to c + d
+            w *= alpha_[j];
+            const double angle = w.norm();
+            const Eigen::Quaterniond r
+            (
+                angle > 0
+              ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, w/angle))
+              : Eigen::Quaterniond::Identity()
+            );
+            const Vec3 c(centres_.row(j).transpose());
+            const Vec3 d(centreDisplacements.row(j).transpose());
+            t = c + d - r*c + (r*origin_ - origin_);
+        }
         const Vec3 v(twist::moment(w, t, moment_[j]));
         xi.block<1, 3>(j, 0) = w.transpose();
         xi.block<1, 3>(j, 3) = v.transpose();
@@ -149,7 +202,7 @@ void rbfq::RigidMotionRbfMethod::solve
     // Only a step that succeeded moves the branches on
     for (int j = 0; j < n; ++j)
     {
-        omega_[j] = xi.block<1, 3>(j, 0).transpose();
+        omega_[j] = omegaNow_[j];
         moment_[j] = xi.block<1, 3>(j, 3).transpose();
     }
 }

@@ -38,6 +38,13 @@ Description
         any number of bodies moving differently and beside fixed walls;
       - a pure translation is exactly the rbf method.
 
+    Bodies close to one another that turn differently (a slat or a flap a
+    few thousandths of a chord from the main element) would give rotation
+    data that jump across the gap, and the RBF fit of a jump oscillates:
+    within rotationTaper of another body that turns differently, each
+    centre hands the interpolation only a share of its rotation, with the
+    translation that keeps its own motion exact (RotationTaper.H).
+
     The twists are taken about the centre of the centres' bounding box,
     which moves with the case: the arithmetic, not only the mathematics, is
     then the same for a shifted case.
@@ -63,6 +70,7 @@ SourceFiles
 #define rbfq_RigidMotionRbfMethod_H
 
 #include "MotionMethod.H"
+#include "RotationTaper.H"
 
 namespace rbfq
 {
@@ -78,11 +86,23 @@ class RigidMotionRbfMethod
         //  nothing, not even the round-off)
         Vec3 origin_;
 
-        //- Rotation vector of every centre at the last step
+        //- Reference positions of the centres
+        PointArray centres_;
+
+        //- The share of its rotation each centre keeps near another body
+        RotationTaper taper_;
+
+        //- Rotation vector of every centre at the last step (its full
+        //  rotation, before the taper: the branch to follow)
         std::vector<Vec3> omega_;
 
-        //- Twist moment of every centre at the last step (about origin_)
+        //- Twist moment of every centre at the last step (about origin_,
+        //  of the tapered motion)
         std::vector<Vec3> moment_;
+
+        //- Scratch: this step's rotation vectors and shares
+        std::vector<Vec3> omegaNow_;
+        std::vector<double> alpha_;
 
         //- Scratch: the interpolated components at the points
         RowMatrix field_;
@@ -97,6 +117,9 @@ public:
     explicit RigidMotionRbfMethod(const MethodContext& context);
 
     virtual std::string type() const;
+
+    //- ", rotation taper L (N centres near another body)"
+    virtual std::string description() const;
 
     virtual bool usesCentreMotions() const { return true; }
 
@@ -115,6 +138,12 @@ public:
 
     //- Rotation vector of centre j at the last step
     const Vec3& rotationVector(int j) const { return omega_[j]; }
+
+    //- The share of its rotation centre j kept at the last step
+    double rotationShare(int j) const { return alpha_[j]; }
+
+    //- The taper
+    const RotationTaper& taper() const { return taper_; }
 };
 
 } // End namespace rbfq
