@@ -5,10 +5,14 @@
 #     checkMesh at 30 degrees says "Mesh OK.", and every point of the four
 #     elements is its reference point turned by 30 degrees about the origin
 #     (to 1e-9);
-#   - slatsAndFlaps (rbf), the high-lift setting downwards (step 40): the
+#   - slatsAndFlaps (rigidMotionRbf, its rotations tapered near the main
+#     element), the high-lift setting downwards (step 40): the
 #     run succeeds, checkMesh at step 40 says "Mesh OK.", the main element's
 #     points have not moved, the slat's and the flaps' are their reference
-#     points turned about their hinges by their settings (to 1e-9).
+#     points turned about their hinges by their settings (to 1e-9);
+#   - slatsAndFlaps -parallel (2 processors, the rotation taper active
+#     across the processor boundary): the serial points at step 40
+#     (relative 1e-9).
 #------------------------------------------------------------------------------
 # shellcheck disable=SC1091
 . "$(dirname "$0")/testFunctions"
@@ -45,9 +49,9 @@ grep -q "method rigidMotionRbf" "$four/log.moveDynamicMesh" \
     || fail "fourElementAirfoil: not method rigidMotionRbf"
 
 runAllrun "$slats" slatsAndFlaps -coarse
-grep -q "method rbf," "$slats/log.moveDynamicMesh" \
-    && pass "slatsAndFlaps: method rbf" \
-    || fail "slatsAndFlaps: not method rbf"
+grep -q "method rigidMotionRbf,.*rotation taper" "$slats/log.moveDynamicMesh" \
+    && pass "slatsAndFlaps: method rigidMotionRbf, rotations tapered" \
+    || fail "slatsAndFlaps: not method rigidMotionRbf with its rotation taper"
 
 # "part hingeX hingeY omega" of slatsAndFlaps's parts, from its dictionary
 hinges=""
@@ -106,6 +110,22 @@ for part, (ox, oy, omega) in sorted(hinges.items()):
           % (part, len(pts), math.degrees(angle), ox, oy, e))
     ok &= len(pts) > 20 and abs(math.degrees(angle)) > 10 and e < 1e-9
 sys.exit(0 if ok else 1)
+PYEOF
+
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+slatsPar="$(freshCase slatsAndFlaps slatsAndFlapsParallel)"
+runAllrun "$slatsPar" "slatsAndFlaps -parallel" -coarse -parallel
+PYTHONPATH="$RBFQ_TOP/tests/integration" /usr/bin/python3 - "$slats" "$slatsPar" <<'PYEOF' && pass "slatsAndFlaps: 2 processors give the serial points at step 40 (relative 1e-9)" || fail "slatsAndFlaps: serial and parallel points differ"
+import sys
+from foamPoints import read_points
+a = read_points(sys.argv[1] + '/40/polyMesh/points')
+b = read_points(sys.argv[2] + '/40/polyMesh/points')
+x0 = read_points(sys.argv[1] + '/constant/polyMesh/points')
+scale = max(max(abs(u - v) for u, v in zip(p, q)) for p, q in zip(a, x0))
+e = max(max(abs(u - v) for u, v in zip(p, q)) for p, q in zip(a, b))
+print('  slatsAndFlaps serial vs 2 processors: %d points, largest difference'
+      ' %.2e of the largest displacement %.3f' % (len(a), e/scale, scale))
+sys.exit(0 if len(a) == len(b) and scale > 0.05 and e <= 1e-9*scale else 1)
 PYEOF
 
 finish

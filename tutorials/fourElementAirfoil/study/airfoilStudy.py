@@ -78,8 +78,17 @@ def settings(case):
               "Hybrid (hybridBlend gapAware), Wendland C2 Rs 10, Gaussian weight eps 2",
               ["method", "hybrid", "kernel", "WendlandC2", "supportRadius", "10",
                "hybridBlend", "gapAware"] + g2))
-    s.append(("rmr-c2-10", "new", "rigidMotionRbf, Wendland C2 Rs 10",
-              ["method", "rigidMotionRbf", "kernel", "WendlandC2", "supportRadius", "10"]))
+    # rigidMotionRbf (polynomial true, its default; rotationTaper its
+    # default, a quarter of the moving patches' extent)
+    for k, rs in (("WendlandC2", "10"), ("WendlandC2", "2"), ("WendlandC0", "19")):
+        s.append(("rmr-%s-%s" % (k[-2:].lower(), rs), "new",
+                  "rigidMotionRbf, Wendland %s Rs %s" % (k[-2:], rs),
+                  ["method", "rigidMotionRbf", "kernel", k, "supportRadius", rs]))
+    if case == "slatsAndFlaps":
+        s.append(("rmr-c2-10-nt", "new",
+                  "rigidMotionRbf, Wendland C2 Rs 10, rotationTaper 0 (no taper)",
+                  ["method", "rigidMotionRbf", "kernel", "WendlandC2",
+                   "supportRadius", "10", "rotationTaper", "0"]))
     walls = "(%s)" % " ".join(WALLS)
     for i, d in enumerate(("quadratic inverseDistance", "inverseDistance",
                            "inverseVolume")):
@@ -90,16 +99,16 @@ def settings(case):
     return s
 
 
-QUICK = ("rbf-c2-10", "hyb-g2", "rmr-c2-10")
+QUICK = ("rbf-c2-10", "hyb-g2", "rmr-c2-2")
 
 CASES = {
     "fourElementAirfoil": dict(
-        cap=180, angles=(15, 30, 45, 60), picture=("rbf-c2-10", "rmr-c2-10"),
+        cap=360, angles=(15, 30, 45, 60), picture=("rbf-c2-10", "rmr-c0-19"),
         picture_angles=(60, 90), write=15, window=0.75, centre=(0.0, 0.0),
         angle_entry="omega constant %.17g;" % DEG, distance=0.05,
         thesis={"rbf-c2-10": "no inverted cell at 90°, mean f_ss 0.966 at 60°"}),
     "slatsAndFlaps": dict(
-        cap=160, angles=(20, 40), picture=("rbf-c2-10", "hyb-ga-10-g2", "rmr-c2-10"),
+        cap=160, angles=(20, 40), picture=("rbf-c2-10", "hyb-ga-10-g2", "rmr-c2-2"),
         picture_angles=(20, 40), write=20, window=0.55, centre=(0.0, -0.05),
         angle_entry="angle polynomial ((1 1));", distance=0.05,
         thesis={"rbf": "plain RBF: mean f_ss 0.90 to 0.93 at the setting",
@@ -172,8 +181,12 @@ def new_case(mesh, d, cap, write, conf):
 def set_coeffs(d, coeffs):
     dm = "constant/dynamicMeshDict"
     for k in ("method", "kernel", "supportRadius", "shapeParameter", "weight",
-              "weightShapeParameter", "regularization", "hybridBlend"):
+              "weightShapeParameter", "regularization", "hybridBlend",
+              "rotationTaper"):
         foam(d, dm, "rbfQuaternionCoeffs/" + k, remove=True)
+    # Every setting with the same (raised) limit: the thesis's Rs 10 gives
+    # a condition estimate of 2.8e12 on this mesh
+    foam(d, dm, "rbfQuaternionCoeffs/maxConditionNumber", "1e13")
     for k, v in zip(coeffs[::2], coeffs[1::2]):
         foam(d, dm, "rbfQuaternionCoeffs/" + k, v)
 
@@ -363,7 +376,7 @@ def write_table(path, case, runs, locs, conf, cap, mesh, scale, quick, seconds):
       "changeDictionary, checkMesh), with the `meshQualityMetrics` function "
       "object measuring every step against the initial mesh and ending the "
       "run at the first invalid cell (`stopAtInverted`). `maxConditionNumber "
-      "1e13` as in the tutorials.")
+      "1e13` for every setting (the thesis's Rs 10 gives 2.8e12 on this mesh).")
     w("- First invalid cells: each stopped run restarted from its last written "
       "time to its first invalid step without `stopAtInverted`; the cells the "
       "function object gives f_ss = 0 there (valid cells never get 0) are "
@@ -371,8 +384,10 @@ def write_table(path, case, runs, locs, conf, cap, mesh, scale, quick, seconds):
       "distance) and the largest distance of one from the airfoil.")
     w("- The hybrid rows marked *hybridBlend thesis* use the thesis's blend, set "
       "explicitly (the library's default is now `gapAware`, the repaired "
-      "blend); rigidMotionRbf (polynomial true, its default) and the gapAware "
-      "hybrid are not in the thesis.")
+      "blend); rigidMotionRbf (polynomial true and `rotationTaper` a quarter "
+      "of the moving patches' extent, its defaults; the row marked "
+      "*rotationTaper 0* without the taper) and the gapAware hybrid are not "
+      "in the thesis.")
     w("- displacementLaplacian: OpenFOAM's own solver with three diffusivities "
       "(the tutorial's `dynamicMeshDict.laplacian` has the first), the "
       "elements' motion as `solidBodyMotionDisplacement` (the tutorials' "
