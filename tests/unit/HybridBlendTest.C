@@ -215,11 +215,13 @@ TEST(HybridBlend, GeneralBlendAgainstDirectFormula)
 
 TEST(HybridBlend, GapFactorKnownValues)
 {
-    // g(s) = (1 - s)^2 (1 + 2 s), s clipped to [0, 1]
+    // g(t) = (1 - t)^2 (1 + 2 t), t = s/(1/3) clipped to [0, 1]
     EXPECT_EQ(rbfq::HybridBlend::gapFactorOf(0), 1.0);
+    EXPECT_EQ(rbfq::HybridBlend::gapFactorOf(1.0/3.0), 0.0);
+    EXPECT_EQ(rbfq::HybridBlend::gapFactorOf(0.5), 0.0);
     EXPECT_EQ(rbfq::HybridBlend::gapFactorOf(1), 0.0);
-    EXPECT_NEAR(rbfq::HybridBlend::gapFactorOf(0.5), 0.5, 1e-15);
-    EXPECT_NEAR(rbfq::HybridBlend::gapFactorOf(0.25), 0.84375, 1e-15);
+    EXPECT_NEAR(rbfq::HybridBlend::gapFactorOf(1.0/6.0), 0.5, 1e-15);
+    EXPECT_NEAR(rbfq::HybridBlend::gapFactorOf(1.0/12.0), 0.84375, 1e-15);
     EXPECT_EQ(rbfq::HybridBlend::gapFactorOf(-1), 1.0);
     EXPECT_EQ(rbfq::HybridBlend::gapFactorOf(2), 0.0);
 }
@@ -229,13 +231,15 @@ TEST(HybridBlend, GapAwareBlendAgainstBruteForce)
 {
     // Boundary points of two moving bodies (0, 1) and a fixed wall (-1);
     // for every point, by brute force: d1 to the closest boundary point,
-    // d2 to the closest one of any other label, w = w(d1) g(d1/d2), and
+    // d2 to the closest one of any other label, w = w(d1) g(3 d1/d2), and
     // w = 0 where the closest point is on the fixed wall (the RBF alone)
     const rbfq::PointArray b = randomCloud(90, -1, 1, 21);
     std::vector<int> bodies(90);
     for (int j = 0; j < 90; ++j)
     {
-        bodies[j] = j % 3 - 1;
+        // Three slabs along x: a fixed wall and two bodies, so that points
+        // inside a body's slab are well within its share of the gap
+        bodies[j] = b(j, 0) < -1.0/3 ? -1 : (b(j, 0) < 1.0/3 ? 0 : 1);
     }
     const rbfq::PointArray x = randomCloud(300, -1.5, 1.5, 22);
     const std::vector<rbfq::RigidMotion> m = randomMotions(90, 23);
@@ -270,9 +274,9 @@ TEST(HybridBlend, GapAwareBlendAgainstBruteForce)
         double wi = 0;
         if (bodies[c] >= 0)
         {
-            const double s = d1/d2;
+            const double s = std::min(3*d1/d2, 1.0);
             wi = std::exp(-4*d1*d1)*(1 - s)*(1 - s)*(1 + 2*s);
-            between += wi > 0.05;
+            between += wi > 0;
         }
         else
         {
@@ -289,7 +293,7 @@ TEST(HybridBlend, GapAwareBlendAgainstBruteForce)
         }
     }
     EXPECT_GT(onWall, 50);
-    EXPECT_GT(between, 50);
+    EXPECT_GT(between, 25);
 }
 
 

@@ -119,9 +119,12 @@ rbfq::HybridBlend::HybridBlend
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+const double rbfq::HybridBlend::gapEnd = 1.0/3.0;
+
+
 double rbfq::HybridBlend::gapFactorOf(double s)
 {
-    const double t = std::min(std::max(s, 0.0), 1.0);
+    const double t = std::min(std::max(s/gapEnd, 0.0), 1.0);
     return (1 - t)*(1 - t)*(1 + 2*t);
 }
 

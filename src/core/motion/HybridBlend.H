@@ -35,13 +35,22 @@ Description
     point's place in the gap between its own body and the nearest other
     one,
 
-        w = w(d1) g(s),  s = d1/d2,  g(s) = (1 - s)^2 (1 + 2 s),
+        w = w(d1) g(t),  t = min(s/s_e, 1),  s = d1/d2,
+        g(t) = (1 - t)^2 (1 + 2 t),  s_e = 1/3,
 
     d1 the distance to the closest centre (body A), d2 the distance to the
     closest centre of any other body.  s is 0 at A's wall and 1 where the
     closest body switches, so w is 0 on both sides of every switch and the
     displacement is the (continuous) RBF there; g has a zero slope at both
-    ends, so the blend is C1 across the switch and keeps w(d) at the walls.
+    ends, so the blend is C1 and keeps w(d) at the walls.  The blend is
+    over by s = s_e = 1/3, a quarter of the way across the gap (d1 = (d1 +
+    d2)/4): the rigid motion is carried only by the cells close to A, and
+    the RBF, which already matches A's motion at its wall, takes the rest
+    of the gap.  Ending the blend at the switch itself (s_e = 1) left a
+    steep blend across the whole gap: on the coarse wing in a channel
+    (walls one chord away, Wendland C2 Rs 3, Gaussian weight 1) the
+    hybrid's critical pitch was 35 degrees, against 55 for rbf alone;
+    s_e 1/2: 47; 1/3 and 1/4: 55.
     Bodies: the caller's labels, one per boundary point; a negative label
     is a fixed wall.  Points whose closest boundary point is on a fixed
     wall get g = 0, the RBF alone: the wall's motion is zero, which the RBF
@@ -145,7 +154,12 @@ public:
         //- Gap factor of point i (1 for the thesis's blend)
         double gapFactor(int i) const { return gap_[i]; }
 
-        //- The gap factor g(s) = (1 - s)^2 (1 + 2 s), s clipped to [0, 1]
+        //- s at which the gap factor reaches 0 (1/3: a quarter of the way
+        //  across the gap)
+        static const double gapEnd;
+
+        //- The gap factor g(t) = (1 - t)^2 (1 + 2 t), t = s/gapEnd
+        //  clipped to [0, 1]
         static double gapFactorOf(double s);
 
         //- Has setWeight been called?
