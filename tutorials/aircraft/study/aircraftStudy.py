@@ -130,9 +130,9 @@ def from_log(run, pattern):
 # The table
 
 def mesh_text(scale, size):
-    name = {1: "the tutorial's default mesh", 3: "the **coarse mesh** (`-coarse`)"}
-    return "%s (meshScale %g): %d points, %d tetrahedra, %d points on the aircraft" % (
-        name.get(scale, "meshScale %g" % scale), scale, size["points"],
+    name = {1: "the tutorial's default mesh (", 3: "the **coarse mesh** (`-coarse`, "}
+    return "%smeshScale %g): %d points, %d tetrahedra, %d points on the aircraft" % (
+        name.get(scale, "("), scale, size["points"],
         size["cells"], size["aircraft"])
 
 
@@ -202,6 +202,12 @@ def write_table(path, runs, todo, cap, scale, size, quick, seconds):
         best = max(lap, key=ls.critical_value)
         w("- The best displacementLaplacian: %s, critical pitch %s." % (
             best.label.split("diffusivity ", 1)[1], ls.critical_text(best, cap)))
+    for run in runs:
+        low = [(a, run.at(a)[2]) for a in angles
+               if isinstance(run.at(a), tuple) and run.at(a)[2] < 5e-4]
+        if low:
+            w("- %s: minimum f_ss %s, below 0.0005 but valid (a nearly degenerate "
+              "cell)." % (run.label, ", ".join("%.2g at %d°" % (v, a) for a, v in low)))
     w("- Each run: `moveDynamicMesh` on its own copy of the mesh (made once with "
       "the tutorial's steps: gmsh `aircraft.geo`, gmshToFoam, changeDictionary, "
       "checkMesh), the `meshQualityMetrics` function object measuring every step "
