@@ -612,3 +612,80 @@ TEST(RbfInterpolator, TreeEvaluationEqualsTheLoopOverAllCentres)
     opt.evaluation = rbfq::RbfOptions::treeEvaluation;
     EXPECT_THROW(rbfq::RbfInterpolator(c, kernel("Gaussian"), opt), rbfq::InputError);
 }
+
+
+TEST(RbfInterpolator, StoredEvaluationEqualsTheLoopAndIgnoresThePointOrder)
+{
+    // Few centres with a wide support: the kernel values at the points are
+    // stored once (setEvaluationPoints); more than 320 centres: computed
+    // on the fly each time
+    const rbfq::PointArray c = randomCloud(150, 101);
+    const rbfq::PointArray x = randomCloud(1000, 103, -0.2, 1.2);
+
+    for (const bool polynomial : {false, true})
+    {
+        for (const std::string& name :
+            std::vector<std::string>{"WendlandC2", "CTPSC1"})
+        {
+            SCOPED_TRACE(name + (polynomial ? " + polynomial" : ""));
+            rbfq::RbfOptions opt;
+            opt.polynomial = polynomial;
+            rbfq::RbfInterpolator rbf(c, kernel(name, 1, 1.5), opt);
+            EXPECT_FALSE(rbf.usesTree());
+            EXPECT_FALSE(rbf.cachedEvaluation());
+            rbf.setEvaluationPoints(x);
+            EXPECT_TRUE(rbf.cachedEvaluation());
+
+            // Six columns (a twist) and three (a displacement)
+            Eigen::MatrixXd v(c.rows(), 6);
+            v.leftCols(3) = linearField(c);
+            v.rightCols(3) = randomCloud(int(c.rows()), 102, -1, 1);
+            rbf.fitColumns(v);
+            rbfq::RowMatrix stored, loop;
+            rbf.evaluateAtPoints(stored);
+            rbf.evaluate(x, loop);
+            ASSERT_EQ(stored.rows(), x.rows());
+            ASSERT_EQ(stored.cols(), 6);
+            EXPECT_LT
+            (
+                (stored - loop).cwiseAbs().maxCoeff()
+               /loop.cwiseAbs().maxCoeff(),
+                1e-12
+            );
+
+            rbf.fit(randomCloud(int(c.rows()), 104, -1, 1));
+            rbfq::PointArray s3, l3;
+            rbf.evaluateAtPoints(s3);
+            rbf.evaluate(x, l3);
+            EXPECT_LT(maxRelativeError(s3, l3), 1e-12);
+
+            // A point's value does not depend on where it is in the list
+            // (as on another processor): the same, to the last bit, for
+            // the points in reverse order from the 300th
+            const int m = int(x.rows()) - 300;
+            rbfq::PointArray y(m, 3);
+            for (int i = 0; i < m; ++i)
+            {
+                y.row(i) = x.row(x.rows() - 1 - i);
+            }
+            rbf.setEvaluationPoints(y);
+            rbfq::PointArray sy;
+            rbf.evaluateAtPoints(sy);
+            for (int i = 0; i < m; ++i)
+            {
+                ASSERT_EQ(sy.row(i), s3.row(x.rows() - 1 - i)) << "point " << i;
+            }
+        }
+    }
+
+    // More than 320 centres: not stored, the loop's values
+    const rbfq::PointArray many = randomCloud(400, 105);
+    rbfq::RbfInterpolator big(many, kernel("WendlandC2", 1, 1.5));
+    big.setEvaluationPoints(x);
+    EXPECT_FALSE(big.cachedEvaluation());
+    big.fit(randomCloud(400, 106, -1, 1));
+    rbfq::PointArray sb, lb;
+    big.evaluateAtPoints(sb);
+    big.evaluate(x, lb);
+    EXPECT_EQ(sb, lb);
+}

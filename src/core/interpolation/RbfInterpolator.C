@@ -46,6 +46,16 @@ const double treeFraction = 0.2;
 //- ... and there are at least this many centres
 const int treeMinCentres = 64;
 
+//- Without the tree, the kernel values at the evaluation points are stored
+//  for at most this many centres (2.5 KiB per point) ...
+const int cacheMaxCentres = 320;
+
+//- ... and at most this many values in all (512 MiB)
+const double cacheMaxValues = 64.0*1024*1024;
+
+//- Points per block of the product with the stored values
+const Eigen::Index cacheBlock = 256;
+
 //- Format a number for messages
 std::string str(double x)
 {
@@ -483,8 +493,47 @@ void rbfq::RbfInterpolator::setEvaluationPoints(const PointArray& x)
     stencilStart_.clear();
     stencilIndex_.clear();
     stencilPhi_.clear();
+    evalPhi_.resize(0, 0);
     if (!useTree_)
     {
+        // Small enough: the kernel values, once (as evaluate() computes
+        // them), instead of every step
+        const int n = nCentres();
+        if
+        (
+            n <= cacheMaxCentres
+         && double(x.rows())*n <= cacheMaxValues
+        )
+        {
+            // Block b of cacheBlock points: columns b*n .. b*n + n - 1,
+            // contiguous, so that each step reads it in one sweep
+            const Eigen::Index nBlocks =
+                (x.rows() + cacheBlock - 1)/cacheBlock;
+            evalPhi_.setZero(cacheBlock, nBlocks*n);
+            Eigen::ArrayXd r(cacheBlock);
+            for (Eigen::Index b = 0; b < nBlocks; ++b)
+            {
+                const Eigen::Index start = b*cacheBlock;
+                const Eigen::Index len =
+                    std::min(cacheBlock, x.rows() - start);
+                const auto px = x.col(0).segment(start, len).array();
+                const auto py = x.col(1).segment(start, len).array();
+                const auto pz = x.col(2).segment(start, len).array();
+                for (int j = 0; j < n; ++j)
+                {
+                    r.head(len) =
+                    (
+                        (cx_[j] - px).square()
+                      + (cy_[j] - py).square()
+                      + (cz_[j] - pz).square()
+                    ).sqrt();
+                    kernel_->values
+                    (
+                        r.data(), evalPhi_.col(b*n + j).data(), int(len)
+                    );
+                }
+            }
+        }
         return;
     }
     const double rs = kernel_->supportRadius();
@@ -515,6 +564,84 @@ void rbfq::RbfInterpolator::setEvaluationPoints(const PointArray& x)
 }
 
 
+template<class Out>
+void rbfq::RbfInterpolator::evaluateCached
+(
+    const Eigen::Index first,
+    const Eigen::Index count,
+    Out& out
+) const
+{
+    const Eigen::Index end = first + count;
+    const int n = nCentres();
+    const int m = static_cast<int>(weights_.cols());
+    out.resize(count, m);
+    // Each point's sum runs over the centres in order, whatever block it is
+    // in: a point gets the same value whichever processor holds it
+    Eigen::MatrixXd acc(cacheBlock, m);
+    double b[4];
+    for
+    (
+        Eigen::Index start = (first/cacheBlock)*cacheBlock;
+        start < end;
+        start += cacheBlock
+    )
+    {
+        const Eigen::Index from = std::max(first, start);
+        const Eigen::Index to = std::min(end, start + cacheBlock);
+        const double* phi = evalPhi_.col((start/cacheBlock)*n).data();
+        acc.setZero();
+        int j = 0;
+        // Four centres at a time (the same sums, fewer loads and stores)
+        for (; j + 4 <= n; j += 4, phi += 4*cacheBlock)
+        {
+            const double* p0 = phi;
+            const double* p1 = phi + cacheBlock;
+            const double* p2 = phi + 2*cacheBlock;
+            const double* p3 = phi + 3*cacheBlock;
+            for (int c = 0; c < m; ++c)
+            {
+                const double w0 = weights_(j, c);
+                const double w1 = weights_(j + 1, c);
+                const double w2 = weights_(j + 2, c);
+                const double w3 = weights_(j + 3, c);
+                double* a = acc.col(c).data();
+                for (Eigen::Index i = 0; i < cacheBlock; ++i)
+                {
+                    a[i] = (((a[i] + w0*p0[i]) + w1*p1[i]) + w2*p2[i])
+                      + w3*p3[i];
+                }
+            }
+        }
+        for (; j < n; ++j, phi += cacheBlock)
+        {
+            for (int c = 0; c < m; ++c)
+            {
+                const double w = weights_(j, c);
+                double* a = acc.col(c).data();
+                for (Eigen::Index i = 0; i < cacheBlock; ++i)
+                {
+                    a[i] += w*phi[i];
+                }
+            }
+        }
+        for (Eigen::Index i = from; i < to; ++i)
+        {
+            auto o = out.row(i - first);
+            o = acc.row(i - start);
+            if (nPoly_ > 0)
+            {
+                polynomialBasis(evalPoints_.row(i).transpose(), b);
+                for (int k = 0; k < nPoly_; ++k)
+                {
+                    o += b[k]*polyCoeffs_.row(k);
+                }
+            }
+        }
+    }
+}
+
+
 void rbfq::RbfInterpolator::evaluateAt(Eigen::Index i, double* out) const
 {
     const int nc = static_cast<int>(weights_.cols());
@@ -539,22 +666,48 @@ void rbfq::RbfInterpolator::evaluateAt(Eigen::Index i, double* out) const
 
 void rbfq::RbfInterpolator::evaluateAtPoints(RowMatrix& out) const
 {
-    if (stencilStart_.empty())
+    evaluateAtPoints(0, evalPoints_.rows(), out);
+}
+
+
+void rbfq::RbfInterpolator::evaluateAtPoints
+(
+    const Eigen::Index first,
+    const Eigen::Index count,
+    RowMatrix& out
+) const
+{
+    if (first < 0 || count < 0 || first + count > evalPoints_.rows())
     {
-        evaluate(evalPoints_, out);
+        throw Error
+        (
+            "RbfInterpolator::evaluateAtPoints: points "
+          + std::to_string(first) + " to " + std::to_string(first + count)
+          + " asked of " + std::to_string(evalPoints_.rows())
+        );
+    }
+    if (evalPhi_.size())
+    {
+        evaluateCached(first, count, out);
         return;
     }
-    out.resize(evalPoints_.rows(), weights_.cols());
-    for (Eigen::Index i = 0; i < evalPoints_.rows(); ++i)
+    if (stencilStart_.empty())
     {
-        evaluateAt(i, out.row(i).data());
+        const PointArray x(evalPoints_.middleRows(first, count));
+        evaluate(x, out);
+        return;
+    }
+    out.resize(count, weights_.cols());
+    for (Eigen::Index i = 0; i < count; ++i)
+    {
+        evaluateAt(first + i, out.row(i).data());
     }
 }
 
 
 void rbfq::RbfInterpolator::evaluateAtPoints(PointArray& out) const
 {
-    if (stencilStart_.empty())
+    if (stencilStart_.empty() && !evalPhi_.size())
     {
         evaluate(evalPoints_, out);
         return;
@@ -567,6 +720,11 @@ void rbfq::RbfInterpolator::evaluateAtPoints(PointArray& out) const
             "RbfInterpolator::evaluateAtPoints: the fit has "
           + std::to_string(weights_.cols()) + " columns, not 3"
         );
+    }
+    if (evalPhi_.size())
+    {
+        evaluateCached(0, evalPoints_.rows(), out);
+        return;
     }
     out.resize(evalPoints_.rows(), 3);
     for (Eigen::Index i = 0; i < evalPoints_.rows(); ++i)
@@ -843,6 +1001,7 @@ rbfq::RbfInterpolator::RbfInterpolator
     stencilStart_(),
     stencilIndex_(),
     stencilPhi_(),
+    evalPhi_(),
     weights_(),
     polyCoeffs_(),
     residual_(0),

@@ -66,13 +66,20 @@ Description
     Evaluation: at points given once to setEvaluationPoints() (the mesh
     points to move), with a compact kernel and the tree, each point's
     centres within the support and their kernel values are found once
-    (stencils) and evaluateAtPoints() is then a sparse product per step;
-    otherwise the values are computed on the fly, and nothing of size
-    (evaluation points) x (centres) is stored.  For a compact kernel whose support radius is less
-    than a fifth of the centres' bounding-box diagonal (and N >= 64) the
-    centres within the support are found with a k-d tree (PointSearch);
-    otherwise all centres are looped over with the batched kernel values.
-    RbfOptions::evaluation forces either way (for tests).
+    (stencils) and evaluateAtPoints() is then a sparse product per step.
+    Without the tree, when the matrix of the kernel values at the
+    evaluation points, (evaluation points) x N, is small (N at most 320,
+    i.e. at most 2.5 KiB per point, and 512 MiB in all: e.g. the few
+    hundred centres of a data reduction) it is computed once there too, and
+    each step is a product with it; otherwise the values are computed on
+    the fly every step, and nothing of size (evaluation points) x N is
+    stored.  For a compact kernel whose support radius is less than a fifth
+    of the centres' bounding-box diagonal (and N >= 64) the centres within
+    the support are found with a k-d tree (PointSearch); otherwise all
+    centres are looped over with the batched kernel values.
+    RbfOptions::evaluation forces either way (for tests).  Every path sums
+    each point's terms in an order of its own, independent of the other
+    points: a point gets the same value whichever processor holds it.
 
     Not thread-safe for concurrent fit(); evaluate() is const and
     reentrant.
@@ -262,6 +269,11 @@ class RbfInterpolator
         std::vector<int> stencilIndex_;
         std::vector<double> stencilPhi_;
 
+        //- Without the tree, when small: the kernel values at the
+        //  evaluation points (column j: centre j), computed once; empty
+        //  otherwise
+        Eigen::MatrixXd evalPhi_;
+
         //- Weights w_j (N x m, m the columns fitted); zero until fit()
         Eigen::MatrixXd weights_;
 
@@ -297,6 +309,16 @@ class RbfInterpolator
 
         //- Factorize Phi, sparse: the pairs of centres within the support
         bool factorizeSparse(double& maxAbs);
+
+        //- The interpolant at the evaluation points first .. first +
+        //  count - 1 from evalPhi_ (out resized to count x columns)
+        template<class Out>
+        void evaluateCached
+        (
+            Eigen::Index first,
+            Eigen::Index count,
+            Out& out
+        ) const;
 
         //- The interpolant at evaluation point i into out
         void evaluateAt(Eigen::Index i, double* out) const;
@@ -397,10 +419,26 @@ public:
         //- The interpolant (all columns) at the evaluation points
         void evaluateAtPoints(RowMatrix& out) const;
 
+        //- The interpolant (all columns) at the evaluation points first ..
+        //  first + count - 1 (e.g. the part of them that is the boundary)
+        void evaluateAtPoints
+        (
+            Eigen::Index first,
+            Eigen::Index count,
+            RowMatrix& out
+        ) const;
+
         //- Is the matrix stored sparse?
         bool sparse() const
         {
             return sparse_;
+        }
+
+        //- Are the kernel values at the evaluation points stored (the
+        //  small direct case of setEvaluationPoints)?
+        bool cachedEvaluation() const
+        {
+            return evalPhi_.size() > 0;
         }
 
         //- Number of columns of the last fit (3 before the first)
