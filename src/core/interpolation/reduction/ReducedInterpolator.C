@@ -178,7 +178,16 @@ void rbfq::ReducedInterpolator::fitSubset
     rbf.fitColumns(sub);
 
     RowMatrix at;
-    rbf.evaluate(boundary_, at);
+    if (&rbf == rbf_.get() && reduction_.active)
+    {
+        // The installed system evaluates at the boundary points too, after
+        // the points (install): its kernel values there may be stored
+        rbf.evaluateAtPoints(points_.rows(), boundary_.rows(), at);
+    }
+    else
+    {
+        rbf.evaluate(boundary_, at);
+    }
     e = values - at;
 }
 
@@ -353,7 +362,19 @@ void rbfq::ReducedInterpolator::select(const Eigen::MatrixXd& values)
 void rbfq::ReducedInterpolator::install(std::unique_ptr<RbfInterpolator> rbf)
 {
     rbf_ = std::move(rbf);
-    rbf_->setEvaluationPoints(points_);
+    if (reduction_.active)
+    {
+        // The points, then the boundary points, at which each step's fit
+        // measures its error (fitSubset)
+        PointArray at(points_.rows() + boundary_.rows(), 3);
+        at.topRows(points_.rows()) = points_;
+        at.bottomRows(boundary_.rows()) = boundary_;
+        rbf_->setEvaluationPoints(at);
+    }
+    else
+    {
+        rbf_->setEvaluationPoints(points_);
+    }
 }
 
 
@@ -520,7 +541,14 @@ void rbfq::ReducedInterpolator::evaluateAtPoints(RowMatrix& out) const
         out.setZero(points_.rows(), std::max<Eigen::Index>(errors_.cols(), 3));
         return;
     }
-    rbf_->evaluateAtPoints(out);
+    if (reduction_.active)
+    {
+        rbf_->evaluateAtPoints(0, points_.rows(), out);
+    }
+    else
+    {
+        rbf_->evaluateAtPoints(out);
+    }
     if (correction_)
     {
         correction_->add(errors_, out);

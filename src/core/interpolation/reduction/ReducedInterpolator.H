@@ -27,7 +27,9 @@ Description
         maxCentres.  If adding a batch makes the system too ill-conditioned
         (maxConditionNumber), the previous set is kept;
       - each step: one fit of the chosen set, and the error at every
-        boundary point.  If that error has grown past `reselectTolerance`
+        boundary point (the chosen set's system evaluates at the points and
+        then at the boundary points: with few centres their kernel values
+        are stored once, see RbfInterpolator, and a step is two products).  If that error has grown past `reselectTolerance`
         (the motion has changed its shape), the selection goes on from the
         current set, and lastEvent() says so;
       - the walls: the error left at the boundary points is carried into
