@@ -23,6 +23,7 @@ Description
 #include "PatchTools.H"
 #include "valuePointPatchFields.H"
 #include "CentreMerge.H"
+#include "primitiveEntry.H"
 
 #include <functional>
 #include <map>
@@ -629,12 +630,19 @@ void Foam::rbfQuaternionMotionSolver::storeState()
     const std::vector<double> s(motion_->state());
     if (!s.empty())
     {
-        scalarList values(label(s.size()));
-        forAll(values, i)
+        // The tokens of the list "N (s0 s1 ...)" directly: set() with a
+        // scalarList would print it to a string and parse that back, every
+        // step (6 values per boundary point; what is written is the same)
+        List<token> tokens(label(s.size()) + 3);
+        label k = 0;
+        tokens[k++] = token(label(s.size()));
+        tokens[k++] = token(token::BEGIN_LIST);
+        for (const double v : s)
         {
-            values[i] = s[i];
+            tokens[k++] = token(scalar(v));
         }
-        state_->set("state", values);
+        tokens[k++] = token(token::END_LIST);
+        state_->set(new primitiveEntry("state", std::move(tokens)));
     }
     if (motion_->interpolation().reduced())
     {
