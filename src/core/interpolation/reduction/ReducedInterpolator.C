@@ -399,7 +399,6 @@ rbfq::ReducedInterpolator::ReducedInterpolator
     selected_(),
     rbf_(),
     correction_(),
-    evaluated_(),
     errors_(),
     error_(0),
     zero_(true),

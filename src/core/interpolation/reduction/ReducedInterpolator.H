@@ -156,9 +156,6 @@ class ReducedInterpolator
         //- The wall correction (reduction only)
         std::unique_ptr<WallCorrection> correction_;
 
-        //- Interpolant at [points; boundary] of the last fit
-        RowMatrix evaluated_;
-
         //- Error left at every boundary point by the last fit
         Eigen::MatrixXd errors_;
 
