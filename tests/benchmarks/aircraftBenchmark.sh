@@ -50,12 +50,17 @@
 #     -sparseRadius R    rbfSparse's supportRadius (default 3)
 #     -timeout S         a run taking longer is stopped, "timeout" in the
 #                        table (default 3600)
-#     -critical          also the critical pitch (first invalid mesh) on the
-#                        tutorial's mesh (meshScale 1; 3 with -quick): the
-#                        tutorial's ./Allrun -limit -meshScale S -method M
-#                        for rigidMotionRbf and rbf, and ./Allrun -limit
-#                        -laplacian (long: up to 90 steps each, and Allrun
-#                        makes its mesh again)
+#     -critical          also the critical pitch (the last step before
+#                        the first invalid mesh) on the tutorial's mesh
+#                        (meshScale 1; 3 with -quick): each of
+#                        -criticalMethods, set up as above, pitched on
+#                        to -criticalCap degrees by moveMeshTimed
+#                        -stopAtInvalid (checkMesh's criterion, cell
+#                        volumes and face pyramids, after every step: the
+#                        same check for every solver)
+#     -criticalCap N     at most N degrees (default 360)
+#     -criticalMethods "M ..."
+#                        (default "rigidReduced rbfReduced laplacian")
 #     -quick             smoke test: -sizes 3 -np 1, all in
 #                        build/benchmarks/aircraftBenchmarkQuick/ (the
 #                        table and plot too, not in doc/)
@@ -75,7 +80,7 @@
 # made in build/benchmarks/aircraftBenchmark/tutorials/<case>, a copy of
 # tutorials/aircraft at the depth of the tutorials, beside a copy of
 # tutorials/fourElementAirfoil and under an etc link to the project's etc,
-# so that the relative paths of Allrun (-critical) hold.  The runs of the
+# so that the relative paths of Allrun hold.  The runs of the
 # last invocation are listed in build/benchmarks/aircraftBenchmark/runs, its
 # settings in .../settings (the report is made from these two).
 #
@@ -123,6 +128,8 @@ timeoutS=3600
 critical=false
 quick=false
 criticalScale=1
+criticalCap=360
+criticalMethods="rigidReduced rbfReduced laplacian"
 out="$RBFQ_TOP/doc"
 reportOnly=false
 
@@ -145,6 +152,14 @@ do
         shift
         ;;
     -critical) critical=true ;;
+    -criticalCap | -criticalMethods)
+        [ "$#" -ge 2 ] || die "$1 needs a value"
+        case "$1" in
+        -criticalCap) criticalCap="$2" ;;
+        -criticalMethods) criticalMethods="$2" ;;
+        esac
+        shift
+        ;;
     -quick)
         quick=true
         ;;
@@ -178,6 +193,16 @@ do
     *) die "-methods: unknown method '$m' (known: $allMethods)" ;;
     esac
 done
+for m in $criticalMethods
+do
+    case " $allMethods " in
+    *" $m "*) ;;
+    *) die "-criticalMethods: unknown method '$m' (known: $allMethods)" ;;
+    esac
+done
+case "$criticalCap" in
+'' | *[!0-9]* | 0) die "-criticalCap: a positive integer, not '$criticalCap'" ;;
+esac
 
 # shellcheck disable=SC1091
 . "$RBFQ_TOP/etc/bashrc" > /dev/null || die "cannot source etc/bashrc"
@@ -403,6 +428,9 @@ rm -rf "$root"/tutorials/s*_*
     echo "denseMaxCells $denseMaxCells"
     echo "sparseRadius $sparseRadius"
     echo "timeout $timeoutS"
+    echo "critical $critical"
+    echo "criticalCap $criticalCap"
+    echo "criticalMethods $criticalMethods"
     printf 'commit %s%s\n' "$(git -C "$RBFQ_TOP" rev-parse --short HEAD)" \
         "$(git -C "$RBFQ_TOP" diff --quiet HEAD -- src || echo ' (src changed)')"
     echo "library $(date -u -r "$FOAM_USER_LIBBIN/librbfQuaternion.so" \
@@ -435,32 +463,35 @@ do
 done
 
 #------------------------------------------------------------------------------
-# The critical pitch: the tutorial's own Allrun -limit (its own mesh)
+# The critical pitch: the same cases, pitched on to -criticalCap degrees,
+# moveMeshTimed -stopAtInvalid (checkMesh's criterion after every step, the
+# same check for every motion solver)
 
 if [ "$critical" = true ]
 then
-    for m in rigidMotionRbf rbf laplacian
+    echo "meshScale $criticalScale: critical pitch $(date +%H:%M:%S)"
+    mesh="$(aircraftMesh "$criticalScale")" || die "meshScale $criticalScale: no mesh"
+    for m in $criticalMethods
     do
-        dir="$root/tutorials/critical_$m"
-        rm -rf "$dir"
-        cp -r "$RBFQ_TOP/tutorials/aircraft" "$dir"
-        (cd "$dir" && ./Allclean > /dev/null 2>&1)
+        dir="$(newCase "critical_$m" "$mesh" "$m")" || die "no case critical_$m"
+        fdict "$dir/system/controlDict" endTime "$criticalCap"
+        log="$dir/log.moveMeshTimed"
         printf '  critical pitch %-16s %s ... ' "$m" "$(date +%H:%M:%S)"
-        if [ "$m" = laplacian ]
-        then
-            opt=(-laplacian)
-        else
-            opt=(-method "$m")
-        fi
-        (cd "$dir" && timeout "$timeoutS" ./Allrun -limit \
-            -meshScale "$criticalScale" "${opt[@]}" > log.Allrun 2>&1)
+        (cd "$dir" && timeout "$timeoutS" "$app" -stopAtInvalid > "$log" 2>&1)
         rc=$?
-        line="$(grep -E '^(Critical pitch|No invalid mesh)' "$dir/log.Allrun")"
-        status=ok
-        [ -n "$line" ] || status=failed
-        echo "${line:-failed (rc $rc)}"
-        record "$criticalScale" - "critical_$m" 1 "$status" \
-            "$dir/log.Allrun" "$line"
+        first="$(sed -n 's/^moveMeshTimed: .* firstInvalid \([^ ]*\) .*/\1/p' "$log")"
+        if [ "$rc" -eq 124 ]
+        then
+            status=timeout
+        elif [ "$rc" -ne 0 ] || [ -z "$first" ]
+        then
+            status=failed
+        else
+            status=ok
+        fi
+        echo "$status, first invalid mesh: ${first:-?}"
+        record "$criticalScale" "$mesh" "critical_$m" 1 "$status" "$log" \
+            "${first:-}"
     done
 fi
 

@@ -97,7 +97,8 @@ for line in open(os.path.join(ROOT, 'runs')):
                status=status, log=log, note=note)
     if status in ('ok', 'failed', 'timeout') and log != '-':
         run.update(parse(log))
-    if status == 'ok' and run.get('mesh') == 'invalid':
+    if (status == 'ok' and run.get('mesh') == 'invalid'
+            and not method.startswith('critical_')):
         run['note'] = 'invalid mesh after the last step'
     runs.append(run)
 
@@ -313,20 +314,29 @@ if len(nps) > 1:
 
 crit = [r for r in runs if r['method'].startswith('critical_')]
 if crit:
+    cap = settings.get('criticalCap', '?')
     w('## Critical pitch (meshScale %s)' % crit[0]['scale'])
     w('')
-    w('`./Allrun -limit -meshScale S -method M` (or `-laplacian`) of '
-      'tutorials/aircraft with its own dynamicMeshDict (reduction auto: on '
-      'from 2000 boundary points, i.e. on the tutorial\'s mesh, off on the '
-      'coarse one), 1 degree per step, checkMotion stop '
-      '(moveDynamicMesh\'s checkMesh '
-      'for the Laplacian), at most 90 degrees.')
+    w('Each method set up as above, pitched on 1 degree per step to at most '
+      '%s degrees by `moveMeshTimed -stopAtInvalid`: after every step '
+      'checkMesh\'s validity criterion (no non-positive cell volume, no '
+      'wrongly oriented face pyramid), the same check for every solver. '
+      'Critical pitch: the last valid step.' % cap)
     w('')
-    w('| method | result |')
-    w('|---|---|')
+    w('| method | critical pitch [°] | first invalid mesh | median step [s] |')
+    w('|---|---|---|---|')
     for r in crit:
-        w('| %s | %s |' % (r['method'][len('critical_'):],
-                           r['note'] or r['status']))
+        m = r['method'][len('critical_'):]
+        first = r.get('firstInvalid', r['note'])
+        first = '%g' % first if isinstance(first, float) else first
+        if r['status'] != 'ok':
+            pitch, where = r['status'], '—'
+        elif first in ('', 'none'):
+            pitch, where = '> %s (cap)' % cap, 'none up to %s°' % cap
+        else:
+            pitch, where = '%d' % (int(float(first)) - 1), '%s°' % first
+        w('| %s | %s | %s | %s |' % (LABEL.get(m, m), pitch, where,
+                                      g(r.get('median'))))
     w('')
 
 w('![time per step](aircraftBenchmark.png)')

@@ -38,10 +38,12 @@ Description
     \verbatim
     moveMeshTimed: nProcs 1 cells 21084 points 3829 setUp 0.41
         firstStep 0.052 steps 5 median 0.031 min 0.030 max 0.033
-        peakRSS 112.5 totalRSS 112.5 mesh valid stepTimes (0.052 0.031 ...)
+        peakRSS 112.5 totalRSS 112.5 mesh valid firstInvalid none
+        stepTimes (0.052 0.031 ...)
     \endverbatim
-    (one line; times in s, memory in MiB; mesh: valid, invalid (-check
-    found errors) or unchecked).
+    (one line; times in s, memory in MiB; mesh: valid, invalid (-check or
+    -stopAtInvalid found errors) or unchecked; firstInvalid: the time of
+    the first invalid mesh with -stopAtInvalid, else none).
 
 Usage
     \b moveMeshTimed [OPTION]
@@ -49,6 +51,15 @@ Usage
     Options:
       - \par -check
         polyMesh::checkMesh once after the last step (valid or invalid)
+
+      - \par -stopAtInvalid
+        After every step (not timed), checkMesh's validity criterion
+        (primitiveMesh::checkCellVolumes and checkFacePyramids, as
+        checkMesh's "Failed mesh checks" counts them): the run stops at
+        the first invalid mesh, "moveMeshTimed: first invalid mesh at time
+        T" in the log and firstInvalid T in the last line, the critical
+        pitch being the step before.  The same criterion for every motion
+        solver, cheaper than moveDynamicMesh's whole checkMesh
 
       - \par -write
         Write the mesh at the write times of system/controlDict
@@ -106,6 +117,13 @@ int main(int argc, char *argv[])
     );
     argList::addBoolOption
     (
+        "stopAtInvalid",
+        "After every step (untimed), checkMesh's validity criterion (cell"
+        " volumes, face pyramids): stop at the first invalid mesh and report"
+        " its time"
+    );
+    argList::addBoolOption
+    (
         "write",
         "Write the mesh at the write times of system/controlDict"
     );
@@ -115,6 +133,7 @@ int main(int argc, char *argv[])
 
     const bool check = args.found("check");
     const bool write = args.found("write");
+    const bool stopAtInvalid = args.found("stopAtInvalid");
 
     // The set-up: reading the mesh and constructing the motion solver
     Info<< "Create mesh for time = " << runTime.timeName() << nl << endl;
@@ -127,6 +146,7 @@ int main(int argc, char *argv[])
     const scalar endTime =
         runTime.endTime().value() - 0.5*runTime.deltaTValue();
     DynamicList<scalar> stepTimes;
+    std::string firstInvalid("none");
     while (runTime.value() < endTime)
     {
         ++runTime;
@@ -138,6 +158,25 @@ int main(int argc, char *argv[])
         (
             returnReduce(clock.timeIncrement(), maxOp<scalar>())
         );
+
+        if (stopAtInvalid)
+        {
+            // As checkMesh: a non-positive cell volume or a wrongly
+            // oriented face pyramid makes the mesh invalid (both reduce)
+            const bool badVolumes = mesh.checkCellVolumes(false);
+            const bool badPyramids = mesh.checkFacePyramids(false);
+            if (badVolumes || badPyramids)
+            {
+                firstInvalid = runTime.timeName();
+                Info<< "moveMeshTimed: first invalid mesh at time "
+                    << firstInvalid.c_str() << " ("
+                    << (badVolumes ? "non-positive cell volumes" : "")
+                    << (badVolumes && badPyramids ? ", " : "")
+                    << (badPyramids ? "wrongly oriented face pyramids" : "")
+                    << ")" << endl;
+                break;
+            }
+        }
 
         if (write)
         {
@@ -157,7 +196,11 @@ int main(int argc, char *argv[])
         n ? (n % 2 ? later[n/2] : 0.5*(later[n/2 - 1] + later[n/2])) : 0;
 
     word valid("unchecked");
-    if (check)
+    if (firstInvalid != "none")
+    {
+        valid = "invalid";
+    }
+    else if (check)
     {
         valid = mesh.checkMesh(false) ? "invalid" : "valid";
     }
@@ -176,6 +219,7 @@ int main(int argc, char *argv[])
         << " peakRSS " << returnReduce(rss, maxOp<scalar>())
         << " totalRSS " << returnReduce(rss, sumOp<scalar>())
         << " mesh " << valid.c_str()
+        << " firstInvalid " << firstInvalid.c_str()
         << " stepTimes (";
     forAll(stepTimes, i)
     {
