@@ -612,22 +612,29 @@ def plot_quality(path, runs, cap):
 
 
 def plot_fields(path, runs_by_id, picture_runs, angles, mesh, window,
-                centre=None, subject="the leaf", angle_text=None):
+                centre=None, subject="the leaf", angle_text=None, panels=None):
     """The mesh within +-window of the leaf's centre (or of centre) coloured
     by f_ss: one row per run, one column per angle, one colour scale from 0
-    to 1.  angle_text(angle): a column's title (default "N°")."""
+    to 1.  angle_text(angle): a column's title (default "N°").  panels: the
+    rows of (run, angle) pairs in place of runs_by_id, picture_runs and
+    angles (other runs side by side in a row)."""
     angle_text = angle_text or (lambda a: "%s°" % fmt_angle(a))
-    rows = [runs_by_id[i] for i in picture_runs if i in runs_by_id]
-    fig, axes = plt.subplots(len(rows), len(angles),
-                             figsize=(4.8 * len(angles) + 1.0, 4.9 * len(rows)),
+    if panels is None:
+        panels = [[(runs_by_id[i], a) for a in angles]
+                  for i in picture_runs if i in runs_by_id]
+    ncols = max((len(row) for row in panels), default=len(angles))
+    fig, axes = plt.subplots(len(panels), ncols,
+                             figsize=(4.8 * ncols + 1.0, 4.9 * len(panels)),
                              squeeze=False)
     cmap = plt.get_cmap("viridis", 20)     # 20 levels of 0.05: flat colours
     norm = matplotlib.colors.Normalize(0, 1)
     if centre is None:
         centre = 0.5 * (mesh.leaf_xy0.min(axis=0) + mesh.leaf_xy0.max(axis=0))
     centre = np.asarray(centre, dtype=float)
-    for r, run in enumerate(rows):
-        for c, angle in enumerate(angles):
+    for r, row in enumerate(panels):
+        for c in range(len(row), ncols):
+            axes[r][c].axis("off")
+        for c, (run, angle) in enumerate(row):
             ax = axes[r][c]
             ax.set_aspect("equal")
             ax.set_xlim(centre[0] - window, centre[0] + window)
