@@ -60,7 +60,9 @@
 #                        same check for every solver)
 #     -criticalCap N     at most N degrees (default 360)
 #     -criticalMethods "M ..."
-#                        (default "rigidReduced rbfReduced laplacian")
+#                        (default "rigidReduced rigidReducedC0 rbfReduced
+#                        laplacian"; rigidReducedC0: rigidReduced with
+#                        kernel WendlandC0)
 #     -quick             smoke test: -sizes 3 -np 1, all in
 #                        build/benchmarks/aircraftBenchmarkQuick/ (the
 #                        table and plot too, not in doc/)
@@ -118,6 +120,9 @@ die()
 
 allMethods="floor laplacian laplacianConverged rbfDense rbfReduced rbfSparse"
 allMethods="$allMethods rigidReduced"
+# Only for -criticalMethods: rigidMotionRbf with Wendland C0 (the critical
+# pitch's best kernel here; its steps cost more: more centres)
+knownMethods="$allMethods rigidReducedC0"
 sizes="3 1 0.75"
 steps=5
 nps="1 2"
@@ -129,7 +134,7 @@ critical=false
 quick=false
 criticalScale=1
 criticalCap=360
-criticalMethods="rigidReduced rbfReduced laplacian"
+criticalMethods="rigidReduced rigidReducedC0 rbfReduced laplacian"
 out="$RBFQ_TOP/doc"
 reportOnly=false
 
@@ -195,9 +200,9 @@ do
 done
 for m in $criticalMethods
 do
-    case " $allMethods " in
+    case " $knownMethods " in
     *" $m "*) ;;
-    *) die "-criticalMethods: unknown method '$m' (known: $allMethods)" ;;
+    *) die "-criticalMethods: unknown method '$m' (known: $knownMethods)" ;;
     esac
 done
 case "$criticalCap" in
@@ -346,10 +351,13 @@ EOF
         *) fdict "$f" $c/supportRadius 40 ;;
         esac
         case "$method" in
-        *Reduced) fdict "$f" $c/reduction on ;;
+        *Reduced | *ReducedC0) fdict "$f" $c/reduction on ;;
         *) fdict "$f" $c/reduction off ;;
         esac
-        fdict "$f" $c/kernel WendlandC2
+        case "$method" in
+        *C0) fdict "$f" $c/kernel WendlandC0 ;;
+        *) fdict "$f" $c/kernel WendlandC2 ;;
+        esac
         fdict "$f" $c/checkMotion none
         ;;
     esac

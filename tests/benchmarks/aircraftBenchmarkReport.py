@@ -24,6 +24,7 @@ LABEL = {
     'rbfReduced': 'rbf reduced',
     'rbfSparse': 'rbf sparse',
     'rigidReduced': 'rigidMotionRbf reduced',
+    'rigidReducedC0': 'rigidMotionRbf reduced, Wendland C0',
 }
 
 
@@ -321,7 +322,9 @@ if crit:
       '%s degrees by `moveMeshTimed -stopAtInvalid`: after every step '
       'checkMesh\'s validity criterion (no non-positive cell volume, no '
       'wrongly oriented face pyramid), the same check for every solver. '
-      'Critical pitch: the last valid step.' % cap)
+      'Critical pitch: the last valid step. *rigidMotionRbf reduced, '
+      'Wendland C0*: rigidMotionRbf reduced with `kernel WendlandC0` '
+      '(supportRadius 40).' % cap)
     w('')
     w('| method | critical pitch [°] | first invalid mesh | median step [s] |')
     w('|---|---|---|---|')
