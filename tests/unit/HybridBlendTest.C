@@ -3,6 +3,8 @@
 
 #include "HybridBlend.H"
 
+#include "randomCloud.H"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,17 +16,7 @@
 namespace
 {
 
-rbfq::PointArray randomCloud(int n, double lo, double hi, unsigned seed)
-{
-    std::mt19937 gen(seed);
-    std::uniform_real_distribution<double> u(lo, hi);
-    rbfq::PointArray p(n, 3);
-    for (int i = 0; i < n; ++i)
-    {
-        p.row(i) << u(gen), u(gen), u(gen);
-    }
-    return p;
-}
+using rbfqTest::randomCloud;
 
 std::vector<rbfq::RigidMotion> randomMotions(int n, unsigned seed)
 {
@@ -50,8 +42,8 @@ std::vector<rbfq::RigidMotion> randomMotions(int n, unsigned seed)
 
 TEST(HybridBlend, ClosestPointsAndDistancesAgainstBruteForce)
 {
-    const rbfq::PointArray b = randomCloud(300, -1, 1, 1);
-    const rbfq::PointArray x = randomCloud(400, -2, 2, 2);
+    const rbfq::PointArray b = randomCloud(300, 1, -1, 1);
+    const rbfq::PointArray x = randomCloud(400, 2, -2, 2);
     const rbfq::HybridBlend blend(b, x);
     ASSERT_EQ(blend.size(), 400);
     ASSERT_EQ(blend.nBoundary(), 300);
@@ -76,15 +68,15 @@ TEST(HybridBlend, ClosestPointsAndDistancesAgainstBruteForce)
 
 TEST(HybridBlend, BoundaryPointsFollowTheirRigidMotion)
 {
-    const rbfq::PointArray b = randomCloud(50, -1, 1, 3);
+    const rbfq::PointArray b = randomCloud(50, 3, -1, 1);
     // The points to move include all boundary points
     rbfq::PointArray x(60, 3);
     x.topRows(50) = b;
-    x.bottomRows(10) = randomCloud(10, -1, 1, 4);
+    x.bottomRows(10) = randomCloud(10, 4, -1, 1);
     const std::vector<rbfq::RigidMotion> m = randomMotions(50, 5);
 
     rbfq::HybridBlend blend(b, x);
-    const rbfq::PointArray rbf = 1e3*randomCloud(60, -1, 1, 6);
+    const rbfq::PointArray rbf = 1e3*randomCloud(60, 6, -1, 1);
     const char* const names[4] =
         {"Gaussian", "exponential", "WendlandC0", "WendlandC2"};
     for (int k = 0; k < 4; ++k)
@@ -185,10 +177,10 @@ TEST(HybridBlend, TheWeightMultipliesTheQuaternionMotion)
 
 TEST(HybridBlend, GeneralBlendAgainstDirectFormula)
 {
-    const rbfq::PointArray b = randomCloud(40, -1, 1, 8);
-    const rbfq::PointArray x = randomCloud(100, -3, 3, 9);
+    const rbfq::PointArray b = randomCloud(40, 8, -1, 1);
+    const rbfq::PointArray x = randomCloud(100, 9, -3, 3);
     const std::vector<rbfq::RigidMotion> m = randomMotions(40, 10);
-    const rbfq::PointArray rbf = randomCloud(100, -1, 1, 11);
+    const rbfq::PointArray rbf = randomCloud(100, 11, -1, 1);
 
     rbfq::HybridBlend blend(b, x);
     const rbfq::WeightParameters p(0.7, blend.localMaxDistance());
@@ -233,7 +225,7 @@ TEST(HybridBlend, GapAwareBlendAgainstBruteForce)
     // for every point, by brute force: d1 to the closest boundary point,
     // d2 to the closest one of any other label, w = w(d1) g(3 d1/d2), and
     // w = 0 where the closest point is on the fixed wall (the RBF alone)
-    const rbfq::PointArray b = randomCloud(90, -1, 1, 21);
+    const rbfq::PointArray b = randomCloud(90, 21, -1, 1);
     std::vector<int> bodies(90);
     for (int j = 0; j < 90; ++j)
     {
@@ -241,9 +233,9 @@ TEST(HybridBlend, GapAwareBlendAgainstBruteForce)
         // inside a body's slab are well within its share of the gap
         bodies[j] = b(j, 0) < -1.0/3 ? -1 : (b(j, 0) < 1.0/3 ? 0 : 1);
     }
-    const rbfq::PointArray x = randomCloud(300, -1.5, 1.5, 22);
+    const rbfq::PointArray x = randomCloud(300, 22, -1.5, 1.5);
     const std::vector<rbfq::RigidMotion> m = randomMotions(90, 23);
-    const rbfq::PointArray rbf = randomCloud(300, -1, 1, 24);
+    const rbfq::PointArray rbf = randomCloud(300, 24, -1, 1);
 
     rbfq::HybridBlend blend(b, x, bodies);
     const std::unique_ptr<rbfq::Weight> w =
@@ -299,8 +291,8 @@ TEST(HybridBlend, GapAwareBlendAgainstBruteForce)
 
 TEST(HybridBlend, Errors)
 {
-    const rbfq::PointArray b = randomCloud(5, -1, 1, 12);
-    const rbfq::PointArray x = randomCloud(7, -1, 1, 13);
+    const rbfq::PointArray b = randomCloud(5, 12, -1, 1);
+    const rbfq::PointArray x = randomCloud(7, 13, -1, 1);
     rbfq::HybridBlend blend(b, x);
     rbfq::PointArray disp;
     const std::vector<rbfq::RigidMotion> m = randomMotions(5, 14);

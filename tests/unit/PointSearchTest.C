@@ -2,6 +2,8 @@
 
 #include "PointSearch.H"
 
+#include "randomCloud.H"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,25 +13,15 @@
 namespace
 {
 
-rbfq::PointArray randomCloud(int n, unsigned seed)
-{
-    std::mt19937 gen(seed);
-    std::uniform_real_distribution<double> u(-5.0, 5.0);
-    rbfq::PointArray p(n, 3);
-    for (int i = 0; i < n; ++i)
-    {
-        p.row(i) << u(gen), u(gen), u(gen);
-    }
-    return p;
-}
+using rbfqTest::randomCloud;
 
 } // End anonymous namespace
 
 
 TEST(PointSearch, NearestAgreesWithBruteForce)
 {
-    const rbfq::PointArray cloud = randomCloud(2000, 1);
-    const rbfq::PointArray queries = randomCloud(500, 2);
+    const rbfq::PointArray cloud = randomCloud(2000, 1, -5, 5);
+    const rbfq::PointArray queries = randomCloud(500, 2, -5, 5);
     const rbfq::PointSearch search(cloud);
 
     for (int q = 0; q < queries.rows(); ++q)
@@ -51,8 +43,8 @@ TEST(PointSearch, NearestAgreesWithBruteForce)
 
 TEST(PointSearch, RadiusAgreesWithBruteForce)
 {
-    const rbfq::PointArray cloud = randomCloud(1500, 3);
-    const rbfq::PointArray queries = randomCloud(100, 4);
+    const rbfq::PointArray cloud = randomCloud(1500, 3, -5, 5);
+    const rbfq::PointArray queries = randomCloud(100, 4, -5, 5);
     const rbfq::PointSearch search(cloud);
     std::vector<rbfq::PointSearch::Hit> hits;
 

@@ -4,6 +4,8 @@
 #include "DenseCholeskySolver.H"
 #include "DenseIndefiniteSolver.H"
 
+#include "randomCloud.H"
+
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -15,17 +17,7 @@
 namespace
 {
 
-rbfq::PointArray randomCloud(int n, unsigned seed, double lo = 0, double hi = 1)
-{
-    std::mt19937 gen(seed);
-    std::uniform_real_distribution<double> u(lo, hi);
-    rbfq::PointArray p(n, 3);
-    for (int i = 0; i < n; ++i)
-    {
-        p.row(i) << u(gen), u(gen), u(gen);
-    }
-    return p;
-}
+using rbfqTest::randomCloud;
 
 std::shared_ptr<const rbfq::Kernel> kernel
 (
