@@ -6,12 +6,10 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "HybridBlend.H"
+#include "BodySearch.H"
 #include "PointSearch.H"
 
 #include <algorithm>
-#include <limits>
-#include <map>
-#include <memory>
 #include <sstream>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -69,28 +67,11 @@ rbfq::HybridBlend::HybridBlend
         throw InputError("bodies", msg.str());
     }
 
-    // One tree per body
-    std::map<int, std::vector<int>> members;
-    for (int j = 0; j < nBoundary_; ++j)
-    {
-        members[bodies[j]].push_back(j);
-    }
     if (points_.rows() == 0)
     {
         return;
     }
-    std::vector<int> labels;
-    std::vector<std::unique_ptr<PointSearch>> trees;
-    for (const auto& m : members)
-    {
-        PointArray pts(m.second.size(), 3);
-        for (std::size_t k = 0; k < m.second.size(); ++k)
-        {
-            pts.row(k) = boundaryPoints.row(m.second[k]);
-        }
-        labels.push_back(m.first);
-        trees.emplace_back(new PointSearch(pts));
-    }
+    const BodySearch search(boundaryPoints, bodies);
 
     for (int i = 0; i < size(); ++i)
     {
@@ -104,14 +85,8 @@ rbfq::HybridBlend::HybridBlend
             gap_[i] = 0;
             continue;
         }
-        double d2 = std::numeric_limits<double>::max();
-        for (std::size_t b = 0; b < trees.size(); ++b)
-        {
-            if (labels[b] != own)
-            {
-                d2 = std::min(d2, trees[b]->nearest(x).second);
-            }
-        }
+        // Infinite with no other body: s = 0, g = 1
+        const double d2 = search.distanceToOthers(x, own);
         gap_[i] = gapFactorOf(d2 > 0 ? distance_[i]/d2 : 1.0);
     }
 }

@@ -6,12 +6,11 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "RotationTaper.H"
+#include "BodySearch.H"
 #include "PointSearch.H"
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <memory>
 #include <stdexcept>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -63,36 +62,14 @@ rbfq::RotationTaper::RotationTaper
         return;
     }
 
-    // One tree per body, over its centres
-    std::map<int, std::vector<int>> members;
+    // The closest centre of each other body within the length
+    const BodySearch search(centres, bodies);
     for (int j = 0; j < n; ++j)
     {
-        members[bodies[j]].push_back(j);
-    }
-    for (const auto& body : members)
-    {
-        const std::vector<int>& index = body.second;
-        PointArray pts(index.size(), 3);
-        for (std::size_t k = 0; k < index.size(); ++k)
-        {
-            pts.row(k) = centres.row(index[k]);
-        }
-        PointSearch tree(pts);
-        for (int j = 0; j < n; ++j)
-        {
-            if (bodies[j] == body.first)
-            {
-                continue;
-            }
-            const PointSearch::Hit h(tree.nearest(centres.row(j).transpose()));
-            if (h.second < length_)
-            {
-                near_[j].push_back
-                (
-                    std::make_pair(index[h.first], h.second)
-                );
-            }
-        }
+        search.nearestOfOthers
+        (
+            centres.row(j).transpose(), bodies[j], near_[j], length_
+        );
     }
 }
 

@@ -49,7 +49,8 @@ Description
 
     The taper depends only on distances and on differences of rotations:
     shifting or turning the whole case changes nothing.  Set up once (one
-    k-d tree per body); per step it costs O(centres x nearby bodies).
+    k-d tree per body: BodySearch); per step it costs O(centres x nearby
+    bodies).
 
 SourceFiles
     RotationTaper.C
