@@ -325,7 +325,6 @@ void Foam::rbfQuaternionMotionSolver::solve()
         checkTime = checkTimer.elapsedTime();
     }
 
-    ++nSteps_;
     const rbfq::RbfInterpolator* rbf = motion_->interpolation().interpolator();
     const int refinements = rbf ? rbf->refinements() : 0;
     if (!motion_->interpolation().lastEvent().empty())
@@ -336,7 +335,9 @@ void Foam::rbfQuaternionMotionSolver::solve()
             << ", condition estimate "
             << sig(rbf ? rbf->conditionEstimate() : 0, 2).c_str() << endl;
     }
-    Info<< "rbfQuaternion: step " << nSteps_ << " time "
+    // The step is the time index: after a restart it counts on from the
+    // start time's (read back from <time>/uniform/time)
+    Info<< "rbfQuaternion: step " << mesh().time().timeIndex() << " time "
         << mesh().time().timeName()
         << ": solve " << sig(timings.fit).c_str() << " s"
         << (

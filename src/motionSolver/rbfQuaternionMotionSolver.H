@@ -176,10 +176,11 @@ Usage
     or ill-conditioned RBF system stops with the condition estimate and the
     remedies, before the mesh moves.
 
-    Log: one line at set-up (centres, set-up time), one per step, the time
-    of the motion check among the total's:
+    Log: one line at set-up (centres, set-up time), one per step (the step
+    is the time index, which goes on across a restart), the time of the
+    motion check among the total's:
     \verbatim
-    rbfQuaternion: step 12: solve 0.0021 s, evaluate 0.035 s, blend ...
+    rbfQuaternion: step 12 time 12: solve 0.0021 s, evaluate 0.035 s, ...
         ..., total 0.041 s (check 0.0032 s), max boundary displacement ...
     \endverbatim
 
@@ -293,9 +294,6 @@ class rbfQuaternionMotionSolver
         vectorField checkFaceAreas_;
         vectorField checkCellCentres_;
         scalarField checkCellVolumes_;
-
-        //- Steps done
-        label nSteps_ = 0;
 
         //- The method's state (rigidMotionRbf: the branch of every
         //  centre's rotation), written with every time to
