@@ -191,20 +191,20 @@ mkdir -p "$out" || die "cannot make $out"
 case "$steps" in
 '' | *[!0-9]* | 0 | 1) die "-steps: an integer of at least 2, not '$steps'" ;;
 esac
-for m in $methods
-do
-    case " $allMethods " in
-    *" $m "*) ;;
-    *) die "-methods: unknown method '$m' (known: $allMethods)" ;;
-    esac
-done
-for m in $criticalMethods
-do
-    case " $knownMethods " in
-    *" $m "*) ;;
-    *) die "-criticalMethods: unknown method '$m' (known: $knownMethods)" ;;
-    esac
-done
+# checkMethods OPTION "KNOWN" "GIVEN": every given method a known one
+checkMethods()
+{
+    local m
+    for m in $3
+    do
+        case " $2 " in
+        *" $m "*) ;;
+        *) die "$1: unknown method '$m' (known: $2)" ;;
+        esac
+    done
+}
+checkMethods -methods "$allMethods" "$methods"
+checkMethods -criticalMethods "$knownMethods" "$criticalMethods"
 case "$criticalCap" in
 '' | *[!0-9]* | 0) die "-criticalCap: a positive integer, not '$criticalCap'" ;;
 esac
