@@ -28,7 +28,7 @@ void Foam::rbfQuaternionMotionSolver::checkKeywords() const
         "weightShapeParameter", "hybridBlend", "checkMotion",
         "reduction", "reductionTolerance", "reselectTolerance",
         "minCentres", "maxCentres", "correctionRadius",
-        "correctionNeighbours", "rotationTaper"
+        "correctionNeighbours", "rotationTaper", "evaluationCache"
     };
     wordList valid;
     for (const char* k : known)
@@ -352,6 +352,17 @@ Foam::rbfQuaternionMotionSolver::readSettings() const
             throw rbfq::InputError
             (
                 "maxConditionNumber", "maxConditionNumber must be > 1"
+            );
+        }
+
+        s.rbf.evaluationCacheMiB =
+            d.getOrDefault<scalar>("evaluationCache", 512);
+        if (!(s.rbf.evaluationCacheMiB >= 0))
+        {
+            throw rbfq::InputError
+            (
+                "evaluationCache",
+                "evaluationCache (MiB) must be >= 0 (0: never store)"
             );
         }
 

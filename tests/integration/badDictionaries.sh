@@ -103,6 +103,9 @@ badCase zeroShape "shapeParameter" \
 badCase negativeWeightShape "weightShapeParameter" \
     "weightShapeParameter|-set|-1"
 
+badCase negativeEvaluationCache "evaluationCache \\(MiB\\) must be >= 0" \
+    "evaluationCache|-add|-1"
+
 badCase singularSystem "condition" \
     "kernel|-set|Gaussian" \
     "supportRadius|-remove" \

@@ -608,9 +608,9 @@ TEST(RbfInterpolator, TreeEvaluationEqualsTheLoopOverAllCentres)
 
 TEST(RbfInterpolator, StoredEvaluationEqualsTheLoopAndIgnoresThePointOrder)
 {
-    // Few centres with a wide support: the kernel values at the points are
-    // stored once (setEvaluationPoints); more than 320 centres: computed
-    // on the fly each time
+    // Centres with a wide support: the kernel values at the points are
+    // stored once (setEvaluationPoints) when they fit in
+    // evaluationCacheMiB; otherwise computed on the fly each time
     const rbfq::PointArray c = randomCloud(150, 101);
     const rbfq::PointArray x = randomCloud(1000, 103, -0.2, 1.2);
 
@@ -670,14 +670,41 @@ TEST(RbfInterpolator, StoredEvaluationEqualsTheLoopAndIgnoresThePointOrder)
         }
     }
 
-    // More than 320 centres: not stored, the loop's values
+    // 400 centres at 1000 points (1024 stored, in blocks of 256): 3.1 MiB.
+    // Stored under the default limit, not under 3 MiB (the loop's values,
+    // to the last bit), nor with 0
     const rbfq::PointArray many = randomCloud(400, 105);
-    rbfq::RbfInterpolator big(many, kernel("WendlandC2", 1, 1.5));
-    big.setEvaluationPoints(x);
-    EXPECT_FALSE(big.cachedEvaluation());
-    big.fit(randomCloud(400, 106, -1, 1));
-    rbfq::PointArray sb, lb;
-    big.evaluateAtPoints(sb);
-    big.evaluate(x, lb);
-    EXPECT_EQ(sb, lb);
+    const rbfq::PointArray data = randomCloud(400, 106, -1, 1);
+    rbfq::PointArray lb;
+    {
+        rbfq::RbfInterpolator big(many, kernel("WendlandC2", 1, 1.5));
+        big.setEvaluationPoints(x);
+        EXPECT_TRUE(big.cachedEvaluation());
+        big.fit(data);
+        rbfq::PointArray sb;
+        big.evaluateAtPoints(sb);
+        big.evaluate(x, lb);
+        EXPECT_LT(maxRelativeError(sb, lb), 1e-12);
+    }
+    for (const double mib : {3.0, 0.0})
+    {
+        SCOPED_TRACE("evaluationCacheMiB " + std::to_string(mib));
+        rbfq::RbfOptions opt;
+        opt.evaluationCacheMiB = mib;
+        rbfq::RbfInterpolator big(many, kernel("WendlandC2", 1, 1.5), opt);
+        big.setEvaluationPoints(x);
+        EXPECT_FALSE(big.cachedEvaluation());
+        big.fit(data);
+        rbfq::PointArray sb;
+        big.evaluateAtPoints(sb);
+        EXPECT_EQ(sb, lb);
+    }
+    {
+        // Just enough
+        rbfq::RbfOptions opt;
+        opt.evaluationCacheMiB = 1024.0*400*8/(1024*1024);
+        rbfq::RbfInterpolator big(many, kernel("WendlandC2", 1, 1.5), opt);
+        big.setEvaluationPoints(x);
+        EXPECT_TRUE(big.cachedEvaluation());
+    }
 }

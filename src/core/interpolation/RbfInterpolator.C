@@ -46,13 +46,6 @@ const double treeFraction = 0.2;
 //- ... and there are at least this many centres
 const int treeMinCentres = 64;
 
-//- Without the tree, the kernel values at the evaluation points are stored
-//  for at most this many centres (2.5 KiB per point) ...
-const int cacheMaxCentres = 320;
-
-//- ... and at most this many values in all (512 MiB)
-const double cacheMaxValues = 64.0*1024*1024;
-
 //- Points per block of the product with the stored values
 const Eigen::Index cacheBlock = 256;
 
@@ -78,7 +71,8 @@ rbfq::RbfOptions::RbfOptions()
     regularization(0),
     maxConditionNumber(1e12),
     evaluation(automaticEvaluation),
-    storage(automaticStorage)
+    storage(automaticStorage),
+    evaluationCacheMiB(512)
 {}
 
 
@@ -499,16 +493,13 @@ void rbfq::RbfInterpolator::setEvaluationPoints(const PointArray& x)
         // Small enough: the kernel values, once (as evaluate() computes
         // them), instead of every step
         const int n = nCentres();
-        if
-        (
-            n <= cacheMaxCentres
-         && double(x.rows())*n <= cacheMaxValues
-        )
+        const Eigen::Index nBlocks = (x.rows() + cacheBlock - 1)/cacheBlock;
+        const double cacheMiB =
+            double(nBlocks*cacheBlock)*n*sizeof(double)/(1024.0*1024.0);
+        if (n > 0 && x.rows() > 0 && cacheMiB <= options_.evaluationCacheMiB)
         {
             // Block b of cacheBlock points: columns b*n .. b*n + n - 1,
             // contiguous, so that each step reads it in one sweep
-            const Eigen::Index nBlocks =
-                (x.rows() + cacheBlock - 1)/cacheBlock;
             evalPhi_.setZero(cacheBlock, nBlocks*n);
             Eigen::ArrayXd r(cacheBlock);
             for (Eigen::Index b = 0; b < nBlocks; ++b)

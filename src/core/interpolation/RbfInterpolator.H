@@ -68,12 +68,12 @@ Description
     centres within the support and their kernel values are found once
     (stencils) and evaluateAtPoints() is then a sparse product per step.
     Without the tree, when the matrix of the kernel values at the
-    evaluation points, (evaluation points) x N, is small (N at most 320,
-    i.e. at most 2.5 KiB per point, and 512 MiB in all: e.g. the few
-    hundred centres of a data reduction) it is computed once there too, and
-    each step is a product with it; otherwise the values are computed on
-    the fly every step, and nothing of size (evaluation points) x N is
-    stored.  For a compact kernel whose support radius is less than a fifth
+    evaluation points, (evaluation points) x N doubles, fits in
+    RbfOptions::evaluationCacheMiB (default 512 MiB, per process: e.g. the
+    few hundred centres of a data reduction on a few hundred thousand
+    points) it is computed once there too, and each step is a product with
+    it; otherwise the values are computed on the fly every step, and
+    nothing of size (evaluation points) x N is stored.  For a compact kernel whose support radius is less than a fifth
     of the centres' bounding-box diagonal (and N >= 64) the centres within
     the support are found with a k-d tree (PointSearch); otherwise all
     centres are looped over with the batched kernel values.
@@ -180,8 +180,13 @@ struct RbfOptions
     //- Storage choice
     Storage storage;
 
+    //- Without the tree, the kernel values at the evaluation points are
+    //  stored when they take at most this many MiB (0: never)
+    double evaluationCacheMiB;
+
     //- Construct with the defaults: no polynomial (all directions on when
-    //  switched on), automatic solver, no regularization, 1e12
+    //  switched on), automatic solver, no regularization, 1e12, a cache of
+    //  at most 512 MiB
     RbfOptions();
 
     //- The solver names: automatic, cholesky, indefinite
