@@ -14,7 +14,7 @@ Settings: plain RBF, Wendland C0 (Rs 40) and Wendland C2 (Rs 21, 40); the
 thesis's hybrid (hybridBlend thesis) and the gapAware hybrid, Wendland C2
 (Rs 40), the default Gaussian weight; rigidMotionRbf, Wendland C2 (Rs 40), the
 tutorial's setting, and Wendland C0 (Rs 40); OpenFOAM's displacementLaplacian
-with three diffusivities.  Everything else as the tutorial's constant/dynamicMeshDict
+with seven diffusivities.  Everything else as the tutorial's constant/dynamicMeshDict
 has it (the library's defaults: the data reduction on this mesh's boundary,
 maxConditionNumber 1e12).
 
@@ -72,8 +72,14 @@ def settings():
     s.append(("rmr-c0-40", "new", "rigidMotionRbf, Wendland C0 Rs 40",
               ["method", "rigidMotionRbf", "kernel", "WendlandC0",
                "supportRadius", "40"], None))
+    # The first is the tutorial's; inversePointDistance stops with a
+    # floating-point exception in v1912 on this mesh
     for i, d in enumerate(("quadratic inverseDistance (aircraft)",
-                           "inverseDistance (aircraft)", "uniform")):
+                           "inverseDistance (aircraft)", "uniform",
+                           "quadratic inverseVolume (aircraft)",
+                           "quadratic quadratic inverseDistance (aircraft)",
+                           "quadratic inverseFaceDistance (aircraft)",
+                           "exponential 5 inverseDistance (aircraft)")):
         s.append(("laplacian-%d" % (i + 1), "baseline",
                   "OpenFOAM displacementLaplacian, diffusivity %s" % d,
                   "laplacian:" + d, None))
