@@ -355,8 +355,10 @@ Foam::rbfQuaternionMotionSolver::readSettings() const
             );
         }
 
-        s.rbf.evaluationCacheMiB =
-            d.getOrDefault<scalar>("evaluationCache", 512);
+        s.rbf.evaluationCacheMiB = d.getOrDefault<scalar>
+        (
+            "evaluationCache", s.rbf.evaluationCacheMiB
+        );
         if (!(s.rbf.evaluationCacheMiB >= 0))
         {
             throw rbfq::InputError

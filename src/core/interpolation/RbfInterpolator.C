@@ -496,7 +496,7 @@ void rbfq::RbfInterpolator::setEvaluationPoints(const PointArray& x)
         const Eigen::Index nBlocks = (x.rows() + cacheBlock - 1)/cacheBlock;
         const double cacheMiB =
             double(nBlocks*cacheBlock)*n*sizeof(double)/(1024.0*1024.0);
-        if (n > 0 && x.rows() > 0 && cacheMiB <= options_.evaluationCacheMiB)
+        if (cacheMiB <= options_.evaluationCacheMiB)
         {
             // Block b of cacheBlock points: columns b*n .. b*n + n - 1,
             // contiguous, so that each step reads it in one sweep

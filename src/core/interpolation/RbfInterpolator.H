@@ -73,8 +73,9 @@ Description
     few hundred centres of a data reduction on a few hundred thousand
     points) it is computed once there too, and each step is a product with
     it; otherwise the values are computed on the fly every step, and
-    nothing of size (evaluation points) x N is stored.  For a compact kernel whose support radius is less than a fifth
-    of the centres' bounding-box diagonal (and N >= 64) the centres within
+    nothing of size (evaluation points) x N is stored.  For a compact
+    kernel whose support radius is less than a fifth of the centres'
+    bounding-box diagonal (and N >= 64) the centres within
     the support are found with a k-d tree (PointSearch); otherwise all
     centres are looped over with the batched kernel values.
     RbfOptions::evaluation forces either way (for tests).  Every path sums
