@@ -37,7 +37,6 @@ mesh.  Options: --mesh-scale S (default 1, the tutorial's mesh; -coarse is
 
 import argparse
 import os
-import re
 import shutil
 import sys
 import time
@@ -49,6 +48,7 @@ sys.path.insert(0, HERE)
 import aircraftStudy as ac                               # noqa: E402
 
 af = ac.af
+ls = ac.ls
 W = 4.0
 PROFILES = ("linear", "quadratic", "log", "logC1", "sqrtC1")
 FORMULA = {
@@ -62,34 +62,17 @@ TIME = "90000"          # the time directory the checked points go to
 
 
 # --------------------------------------------------------------------------
-# The mesh, as text
-
-def foam_list(path):
-    """The body of an ascii OpenFOAM list file: (count, text after '(')."""
-    text = open(path).read()
-    m = re.search(r"\n(\d+)\s*\n\(", text)
-    if not m:
-        sys.exit("idealTwist: %s is not an ascii list" % path)
-    return int(m.group(1)), text[:m.start()], text[m.end():]
-
-
-def read_points(path):
-    n, _, body = foam_list(path)
-    values = np.array(re.findall(r"\(([^()]*)\)", body)[:n])
-    return np.array([v.split() for v in values], dtype=float)
-
+# The mesh (ascii, read with the leaf study's readers)
 
 def body_radius(mesh, points):
     """The largest distance from the origin of the aircraft patch's points."""
-    boundary = open(os.path.join(mesh, "constant/polyMesh/boundary")).read()
-    m = re.search(r"\baircraft\s*\{[^}]*?nFaces\s+(\d+);\s*startFace\s+(\d+);",
-                  boundary)
-    if not m:
-        sys.exit("idealTwist: no aircraft patch in constant/polyMesh/boundary")
-    nfaces, start = int(m.group(1)), int(m.group(2))
-    _, _, body = foam_list(os.path.join(mesh, "constant/polyMesh/faces"))
-    faces = re.findall(r"\d+\(([^()]*)\)", body)[start:start + nfaces]
-    ids = np.unique(np.array(" ".join(faces).split(), dtype=int))
+    poly = os.path.join(mesh, "constant", "polyMesh")
+    patches = ls.read_boundary(os.path.join(poly, "boundary"))
+    if "aircraft" not in patches:
+        sys.exit("idealTwist: no aircraft patch in %s/boundary" % poly)
+    start, nfaces = patches["aircraft"]
+    faces = ls.read_faces(os.path.join(poly, "faces"))[start:start + nfaces]
+    ids = np.unique(np.concatenate([np.array(f) for f in faces]))
     return float(np.linalg.norm(points[ids], axis=1).max())
 
 
@@ -131,7 +114,18 @@ def profile(name, rb, R):
 # --------------------------------------------------------------------------
 # The check
 
-def write_points(mesh, header, points, turn):
+HEADER = """FoamFile
+{
+    version     2.0;
+    format      ascii;
+    class       vectorField;
+    location    "%s/polyMesh";
+    object      points;
+}
+"""
+
+
+def write_points(mesh, points, turn):
     """The points turned about y by turn (radians, one per point)."""
     c, s = np.cos(turn), np.sin(turn)
     x, y, z = points[:, 0], points[:, 1], points[:, 2]
@@ -139,16 +133,15 @@ def write_points(mesh, header, points, turn):
     d = os.path.join(mesh, TIME, "polyMesh")
     shutil.rmtree(os.path.join(mesh, TIME), ignore_errors=True)
     os.makedirs(d)
-    head = header.replace('"constant/polyMesh"', '"%s/polyMesh"' % TIME)
     with open(os.path.join(d, "points"), "w") as out:
-        out.write(head + "\n%d\n(\n" % len(moved))
+        out.write(HEADER % TIME + "\n%d\n(\n" % len(moved))
         np.savetxt(out, moved, fmt="(%.15g %.15g %.15g)")
         out.write(")\n")
 
 
-def valid(mesh, header, points, f, theta):
+def valid(mesh, points, f, theta):
     """checkMesh's verdict on the points turned by theta f(r) degrees."""
-    write_points(mesh, header, points, np.radians(theta) * f)
+    write_points(mesh, points, np.radians(theta) * f)
     log = "log.checkMesh.ideal"
     af.sh("checkMesh -time %s" % TIME, mesh, log)
     text = open(os.path.join(mesh, log)).read()
@@ -158,14 +151,14 @@ def valid(mesh, header, points, f, theta):
             and "incorrectly oriented" not in text)
 
 
-def critical(mesh, header, points, f, cap=360):
+def critical(mesh, points, f, cap=360):
     """The largest valid whole pitch up to cap, by bisection (valid at 0)."""
-    if valid(mesh, header, points, f, cap):
+    if valid(mesh, points, f, cap):
         return cap
     lo, hi = 0, cap
     while hi - lo > 1:
         mid = (lo + hi) // 2
-        if valid(mesh, header, points, f, mid):
+        if valid(mesh, points, f, mid):
             lo = mid
         else:
             hi = mid
@@ -229,9 +222,7 @@ def main():
     if af.sh("foamFormatConvert -constant -noZero", mesh,
              "log.foamFormatConvert") != 0:
         sys.exit("idealTwist: foamFormatConvert failed: see %s" % mesh)
-    pts_path = os.path.join(mesh, "constant/polyMesh/points")
-    _, header, _ = foam_list(pts_path)
-    points = read_points(pts_path)
+    points = ls.read_points(os.path.join(mesh, "constant/polyMesh/points"))
     r = np.linalg.norm(points, axis=1)
     rb, R = body_radius(mesh, points), float(r.max())
     print("  %s; r_b %.3f, R %.3f (%.0f s)"
@@ -243,7 +234,7 @@ def main():
         t0 = time.time()
         f = profile(name, rb, R)
         fr = f(r)
-        crit = critical(mesh, header, points, fr)
+        crit = critical(mesh, points, fr)
         rr = np.linspace(rb, R, 2001)
         shear = float(np.max(rr * np.radians(crit)
                              * np.abs(np.gradient(f(rr), rr))))
