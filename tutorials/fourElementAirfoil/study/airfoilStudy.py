@@ -92,6 +92,11 @@ def settings(case):
         s.append(("rmr-%s-%s" % (k[-2:].lower(), rs), "new",
                   "rigidMotionRbf, Wendland %s Rs %s" % (k[-2:], rs),
                   ["method", "rigidMotionRbf", "kernel", k, "supportRadius", rs]))
+    if case == "fourElementAirfoil":
+        # CTPSC0, (1 - xi)^5: a cusp at the centres like Wendland C0's
+        s.append(("rmr-ctps0-19", "new", "rigidMotionRbf, CTPSC0 Rs 19",
+                  ["method", "rigidMotionRbf", "kernel", "CTPSC0",
+                   "supportRadius", "19"]))
     if case == "slatsAndFlaps":
         s.append(("rmr-c2-10-nt", "new",
                   "rigidMotionRbf, Wendland C2 Rs 10, rotationTaper 0 (no taper)",
