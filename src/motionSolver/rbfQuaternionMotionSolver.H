@@ -170,9 +170,16 @@ Usage
     Kernels: global (shapeParameter): Gaussian, multiquadric,
     inverseQuadratic, inverseMultiquadric, exponential, thinPlateSpline;
     compact (supportRadius): WendlandC0, WendlandC2, WendlandC4, WendlandC6,
-    CTPSC0, CTPSC1, CTPSC2a, CTPSC2b.  Weights: Gaussian, exponential,
-    WendlandC0, WendlandC2 (the Wendland weights scale with the largest
-    wall distance of the mesh).  Unknown names, unknown keywords, unknown
+    CTPSC0, CTPSC1, CTPSC2a, CTPSC2b.  For the largest rotations with
+    rigidMotionRbf, CTPSC0 ((1 - xi)^5, a cusp at the centres) with a wide
+    support goes furthest of the kernels measured (with the polynomial):
+    the leaf past a full turn (supportRadius 15), the four-element airfoil
+    305 degrees (19, coarse mesh), the aircraft 151 (80), against Wendland
+    C0's 352 (Rs 11, no polynomial), 255 and 147; in narrow slots between
+    bodies it stops where Wendland C0 stops.
+
+    Weights: Gaussian, exponential, WendlandC0, WendlandC2 (the Wendland
+    weights scale with the largest wall distance of the mesh).  Unknown names, unknown keywords, unknown
     patches and non-positive parameters stop with a FatalIOError; a singular
     or ill-conditioned RBF system stops with the condition estimate and the
     remedies, before the mesh moves.
