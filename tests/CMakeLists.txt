@@ -17,6 +17,7 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
 find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
 
 set(CORE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../src/core)
@@ -43,7 +44,8 @@ file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.C)
 add_executable(coreTests ${UNIT_SOURCES} $<TARGET_OBJECTS:rbfqCore>)
 target_include_directories(coreTests PRIVATE ${CORE_INCLUDE_DIRS}
     ${NANOFLANN_INCLUDE_DIR})
-target_link_libraries(coreTests PRIVATE Eigen3::Eigen GTest::gtest GTest::gtest_main)
+target_link_libraries(coreTests PRIVATE Eigen3::Eigen GTest::gtest GTest::gtest_main
+    Threads::Threads)
 
 enable_testing()
 include(GoogleTest)

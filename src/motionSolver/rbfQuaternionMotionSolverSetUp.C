@@ -443,6 +443,27 @@ void Foam::rbfQuaternionMotionSolver::setUp()
         bodies[k] = centreSources_[k].moving;
     }
 
+    // In parallel, a data reduction measures each step's boundary error on
+    // a share of the (replicated) centres per processor, completed by one
+    // sum over the processors: every row is measured by one processor, so
+    // the sum is exact and the same everywhere
+    if (Pstream::parRun())
+    {
+        const long n = long(centreArray.rows());
+        const long me = Pstream::myProcNo();
+        const long np = Pstream::nProcs();
+        settings.reduction.shareBegin = n*me/np;
+        settings.reduction.shareCount = n*(me + 1)/np - n*me/np;
+        settings.reduction.sumOverProcesses = [](Eigen::MatrixXd& e)
+        {
+            scalarList sum(label(e.size()));
+            std::copy(e.data(), e.data() + e.size(), sum.begin());
+            Pstream::listCombineGather(sum, plusEqOp<scalar>());
+            Pstream::listCombineScatter(sum);
+            std::copy(sum.begin(), sum.end(), e.data());
+        };
+    }
+
     try
     {
         motion_.reset
@@ -481,7 +502,14 @@ void Foam::rbfQuaternionMotionSolver::setUp()
           + std::to_string(r.maxCentres) + " centres, correction radius "
           + sig(r.correctionRadius, 3) + ", "
           + std::to_string(returnReduce(label(interp.nCorrected()), sumOp<label>()))
-          + " positions corrected): centres chosen at the first motion";
+          + " positions corrected"
+          + (
+                r.shareCount >= 0
+              ? ", each step's boundary error shared over the processors ("
+              + std::to_string(r.shareCount) + " centres on the first)"
+              : std::string()
+            )
+          + "): centres chosen at the first motion";
     }
     else
     {

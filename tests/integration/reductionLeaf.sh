@@ -11,7 +11,9 @@
 #   - a restart from 30 (startFrom latestTime) gives the uninterrupted run's
 #     points at 60 (relative 1e-12) and reads the selection back;
 #   - 2 processors (split in x) and 3 (split in y), each processor choosing
-#     the centres itself, give the serial points (relative 1e-9);
+#     the centres itself and measuring each step's boundary error at its
+#     share of the boundary points (the log says so), give the serial
+#     points (relative 1e-9);
 #   - checkMesh at 60 is clean.
 #------------------------------------------------------------------------------
 # shellcheck disable=SC1091
@@ -95,6 +97,12 @@ do
     moveParallel "$p" log.moveDynamicMesh && (cd "$p" && reconstructPar > log.reconstructPar 2>&1) \
         && [ -d "$p/$T" ] && pass "$(basename "$p") 0 -> $T" \
         || { fail "parallel run (see $p)"; grep -A6 FATAL "$p/log.moveDynamicMesh" | head; }
+    # The boundary error shared out: the first processor's share of the 337
+    shared="$(grep -o "boundary error shared over the processors ([0-9]* centres on the first)" \
+        "$p/log.moveDynamicMesh" | grep -o "([0-9]*" | tr -d '(')"
+    [ -n "$shared" ] && [ "$shared" -gt 0 ] && [ "$shared" -lt 337 ] \
+        && pass "$(basename "$p"): boundary error shared out, $shared centres on the first processor" \
+        || fail "$(basename "$p"): the log does not say the boundary error was shared out"
 done
 
 (cd "$full" && checkMesh -latestTime > log.checkMesh.latestTime 2>&1)

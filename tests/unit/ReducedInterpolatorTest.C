@@ -7,8 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <condition_variable>
 #include <memory>
+#include <mutex>
 #include <random>
+#include <thread>
 
 namespace
 {
@@ -250,6 +253,146 @@ TEST(ReducedInterpolator, SelectionGoesOnWhenTheMotionChangesShape)
         << red.lastEvent();
     EXPECT_GT(red.nCentres(), n0);
     EXPECT_LE(red.boundaryError(), r.tolerance);
+}
+
+
+// Two "processes" (threads) with their own points, each measuring the
+// boundary error at its half of the boundary points only, the halves summed
+// as an all-reduce would: the same selection, error and points, to the bit,
+// as one process measuring all of them, through a reselection too
+namespace
+{
+
+class TwoProcessSum
+{
+    std::mutex mutex_;
+    std::condition_variable cv_;
+    Eigen::MatrixXd total_, result_;
+    int arrived_ = 0;
+    int generation_ = 0;
+
+public:
+
+    int calls = 0;
+
+    void operator()(Eigen::MatrixXd& e)
+    {
+        std::unique_lock<std::mutex> lock(mutex_);
+        const int generation = generation_;
+        if (arrived_ == 0)
+        {
+            total_ = e;
+        }
+        else
+        {
+            total_ += e;
+        }
+        ++calls;
+        if (++arrived_ == 2)
+        {
+            result_ = total_;
+            arrived_ = 0;
+            ++generation_;
+            cv_.notify_all();
+        }
+        else
+        {
+            cv_.wait(lock, [&]{ return generation_ != generation; });
+        }
+        e = result_;
+    }
+};
+
+// The steps of the comparison: two turns, then a wavy deformation that
+// makes the selection go on
+void steps(rbfq::ReducedInterpolator& r, const rbfq::PointArray& b, int nInner,
+    std::vector<rbfq::PointArray>& out, std::vector<double>& errors,
+    std::vector<std::string>& events)
+{
+    rbfq::PointArray d(turned(b, nInner, 0.2));
+    for (int k = 0; k < 3; ++k)
+    {
+        if (k == 1)
+        {
+            d = turned(b, nInner, 0.25);
+        }
+        if (k == 2)
+        {
+            for (int i = 0; i < nInner; ++i)
+            {
+                d(i, 1) += 0.05*std::sin(12*std::atan2(b(i, 1), b(i, 0)));
+            }
+        }
+        r.fit(d);
+        rbfq::PointArray a;
+        r.evaluateAtPoints(a);
+        out.push_back(a);
+        errors.push_back(r.boundaryError());
+        events.push_back(r.lastEvent());
+    }
+}
+
+} // End anonymous namespace
+
+
+TEST(ReducedInterpolator, SharedBoundaryErrorGivesTheSerialPoints)
+{
+    rbfq::PointArray b, p;
+    annulus(600, 200, b, p);
+    const int n = static_cast<int>(b.rows());
+    const int half = static_cast<int>(p.rows())/2;
+    const rbfq::PointArray p0(p.topRows(half)), p1(p.bottomRows(p.rows() - half));
+
+    rbfq::ReducedInterpolator serial(b, kernel("WendlandC2", 8), twoD(true),
+        reducing(), p);
+    std::vector<rbfq::PointArray> s;
+    std::vector<double> sErr;
+    std::vector<std::string> sEv;
+    steps(serial, b, 600, s, sErr, sEv);
+    ASSERT_NE(sEv[2].find("reselectTolerance"), std::string::npos) << sEv[2];
+
+    TwoProcessSum sum;
+    rbfq::ReductionOptions r0(reducing()), r1(reducing());
+    r0.shareBegin = 0;
+    r0.shareCount = 301;
+    r1.shareBegin = 301;
+    r1.shareCount = n - 301;
+    r0.sumOverProcesses = r1.sumOverProcesses =
+        [&sum](Eigen::MatrixXd& e) { sum(e); };
+    rbfq::ReducedInterpolator a(b, kernel("WendlandC2", 8), twoD(true), r0, p0);
+    rbfq::ReducedInterpolator c(b, kernel("WendlandC2", 8), twoD(true), r1, p1);
+    std::vector<rbfq::PointArray> sa, sc;
+    std::vector<double> ea, ec;
+    std::vector<std::string> va, vc;
+    std::thread other([&]{ steps(c, b, 600, sc, ec, vc); });
+    steps(a, b, 600, sa, ea, va);
+    other.join();
+
+    EXPECT_GT(sum.calls, 0);
+    EXPECT_EQ(a.selection(), serial.selection());
+    EXPECT_EQ(c.selection(), serial.selection());
+    for (int k = 0; k < 3; ++k)
+    {
+        EXPECT_EQ(ea[k], sErr[k]) << "step " << k;
+        EXPECT_EQ(ec[k], sErr[k]) << "step " << k;
+        EXPECT_EQ(va[k], sEv[k]) << "step " << k;
+        EXPECT_EQ((sa[k] - s[k].topRows(half)).cwiseAbs().maxCoeff(), 0)
+            << "step " << k;
+        EXPECT_EQ
+        (
+            (sc[k] - s[k].bottomRows(p.rows() - half)).cwiseAbs().maxCoeff(), 0
+        )   << "step " << k;
+    }
+
+    // A share beyond the boundary points, or without the sum
+    rbfq::ReductionOptions bad(r1);
+    bad.shareCount = n;
+    EXPECT_THROW(rbfq::ReducedInterpolator(b, kernel("WendlandC2", 8),
+        twoD(true), bad, p1), rbfq::Error);
+    bad = r1;
+    bad.sumOverProcesses = nullptr;
+    EXPECT_THROW(rbfq::ReducedInterpolator(b, kernel("WendlandC2", 8),
+        twoD(true), bad, p1), rbfq::Error);
 }
 
 

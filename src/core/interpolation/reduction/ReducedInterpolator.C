@@ -25,7 +25,10 @@ rbfq::ReductionOptions::ReductionOptions()
     minCentres(32),
     maxCentres(4000),
     correctionRadius(0),
-    correctionNeighbours(8)
+    correctionNeighbours(8),
+    shareBegin(0),
+    shareCount(-1),
+    sumOverProcesses()
 {}
 
 
@@ -180,15 +183,39 @@ void rbfq::ReducedInterpolator::fitSubset
     RowMatrix at;
     if (&rbf == rbf_.get() && reduction_.active)
     {
-        // The installed system evaluates at the boundary points too, after
-        // the points (install): its kernel values there may be stored
-        rbf.evaluateAtPoints(points_.rows(), boundary_.rows(), at);
+        // The installed system evaluates at this process's share of the
+        // boundary points too, after the points (install): its kernel
+        // values there may be stored.  The other rows come from the other
+        // processes: each fills its own and the sum completes the matrix
+        const Eigen::Index first = shareFirst();
+        const Eigen::Index count = shareSize();
+        rbf.evaluateAtPoints(points_.rows(), count, at);
+        if (count == nBoundary())
+        {
+            e = values - at;
+            return;
+        }
+        e.setZero(values.rows(), values.cols());
+        e.middleRows(first, count) = values.middleRows(first, count) - at;
+        reduction_.sumOverProcesses(e);
     }
     else
     {
         rbf.evaluate(boundary_, at);
+        e = values - at;
     }
-    e = values - at;
+}
+
+
+Eigen::Index rbfq::ReducedInterpolator::shareFirst() const
+{
+    return reduction_.shareCount < 0 ? 0 : reduction_.shareBegin;
+}
+
+
+Eigen::Index rbfq::ReducedInterpolator::shareSize() const
+{
+    return reduction_.shareCount < 0 ? nBoundary() : reduction_.shareCount;
 }
 
 
@@ -366,9 +393,9 @@ void rbfq::ReducedInterpolator::install(std::unique_ptr<RbfInterpolator> rbf)
     {
         // The points, then the boundary points, at which each step's fit
         // measures its error (fitSubset)
-        PointArray at(points_.rows() + boundary_.rows(), 3);
+        PointArray at(points_.rows() + shareSize(), 3);
         at.topRows(points_.rows()) = points_;
-        at.bottomRows(boundary_.rows()) = boundary_;
+        at.bottomRows(shareSize()) = boundary_.middleRows(shareFirst(), shareSize());
         rbf_->setEvaluationPoints(at);
     }
     else
@@ -425,6 +452,23 @@ rbfq::ReducedInterpolator::ReducedInterpolator
         reduction_.active = false;
     }
     reduction_.check();
+    if
+    (
+        reduction_.shareCount >= 0
+     && (
+            reduction_.shareBegin < 0
+         || reduction_.shareBegin + reduction_.shareCount > nBoundary()
+         || !reduction_.sumOverProcesses
+        )
+    )
+    {
+        throw Error
+        (
+            "ReducedInterpolator: a share of the boundary points needs a"
+            " range within the " + std::to_string(nBoundary())
+          + " points and sumOverProcesses"
+        );
+    }
     if (reduction_.active && reduction_.correctionRadius == 0)
     {
         reduction_.correctionRadius = 0.25*diagonal;

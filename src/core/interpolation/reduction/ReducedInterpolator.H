@@ -29,9 +29,14 @@ Description
       - each step: one fit of the chosen set, and the error at every
         boundary point (the chosen set's system evaluates at the points and
         then at the boundary points: with few centres their kernel values
-        are stored once, see RbfInterpolator, and a step is two products).  If that error has grown past `reselectTolerance`
-        (the motion has changed its shape), the selection goes on from the
-        current set, and lastEvent() says so;
+        are stored once, see RbfInterpolator, and a step is two products).
+        In parallel each process measures the error at its share of the
+        boundary points only (ReductionOptions::shareBegin, shareCount) and
+        one sum over the processes (sumOverProcesses) completes it, the
+        same on every process: that part of a step is divided among the
+        processes instead of repeated on each.  If that error has grown
+        past `reselectTolerance` (the motion has changed its shape), the
+        selection goes on from the current set, and lastEvent() says so;
       - the walls: the error left at the boundary points is carried into
         the domain by a WallCorrection (exact on the walls, continuous,
         zero beyond the correction radius).
@@ -57,6 +62,7 @@ SourceFiles
 #include "RbfInterpolator.H"
 #include "WallCorrection.H"
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -105,9 +111,21 @@ struct ReductionOptions
     //- Boundary points in each point's correction stencil
     int correctionNeighbours;
 
+    //- Parallel: the boundary points [shareBegin, shareBegin + shareCount)
+    //  at which this process measures each step's error (shareCount < 0:
+    //  all of them, the serial case)
+    long shareBegin;
+    long shareCount;
+
+    //- Parallel: the element-wise sum over the processes of an error
+    //  matrix, each process having filled its share and left zeros
+    //  elsewhere (every row comes from one process, so the sum is exact and
+    //  the same everywhere); required when shareCount >= 0
+    std::function<void(Eigen::MatrixXd&)> sumOverProcesses;
+
     //- Off (automatic from 2000 points); tolerance 1e-3,
     //  reselectTolerance 1e-2, 32 to 4000 centres, correctionRadius 0
-    //  (automatic), 8 neighbours
+    //  (automatic), 8 neighbours; every boundary point measured here
     ReductionOptions();
 
     //- The mode names: off, on, auto
@@ -202,8 +220,13 @@ class ReducedInterpolator
         //- Greedy selection from the current set
         void select(const Eigen::MatrixXd& values);
 
+        //- This process's share of the boundary points: the first and
+        //  the number (all of them without a share)
+        Eigen::Index shareFirst() const;
+        Eigen::Index shareSize() const;
+
         //- Make rbf_ the system of selected_, evaluating at points and
-        //  boundary
+        //  this process's share of the boundary
         void install(std::unique_ptr<RbfInterpolator> rbf);
 
 
