@@ -179,10 +179,11 @@ Usage
     bodies it stops where Wendland C0 stops.
 
     Weights: Gaussian, exponential, WendlandC0, WendlandC2 (the Wendland
-    weights scale with the largest wall distance of the mesh).  Unknown names, unknown keywords, unknown
-    patches and non-positive parameters stop with a FatalIOError; a singular
-    or ill-conditioned RBF system stops with the condition estimate and the
-    remedies, before the mesh moves.
+    weights scale with the largest wall distance of the mesh).  Unknown
+    names, unknown keywords, unknown patches and non-positive parameters
+    stop with a FatalIOError; a singular or ill-conditioned RBF system
+    stops with the condition estimate and the remedies, before the mesh
+    moves.
 
     Log: one line at set-up (centres, set-up time), one per step (the step
     is the time index, which goes on across a restart), the time of the

@@ -190,11 +190,12 @@ void rbfq::ReducedInterpolator::fitSubset
         const Eigen::Index first = shareFirst();
         const Eigen::Index count = shareSize();
         rbf.evaluateAtPoints(points_.rows(), count, at);
-        if (count == nBoundary())
+        if (reduction_.shareCount < 0)
         {
             e = values - at;
             return;
         }
+        // Every process joins the sum, whatever its share (a collective)
         e.setZero(values.rows(), values.cols());
         e.middleRows(first, count) = values.middleRows(first, count) - at;
         reduction_.sumOverProcesses(e);
@@ -395,7 +396,8 @@ void rbfq::ReducedInterpolator::install(std::unique_ptr<RbfInterpolator> rbf)
         // measures its error (fitSubset)
         PointArray at(points_.rows() + shareSize(), 3);
         at.topRows(points_.rows()) = points_;
-        at.bottomRows(shareSize()) = boundary_.middleRows(shareFirst(), shareSize());
+        at.bottomRows(shareSize()) =
+            boundary_.middleRows(shareFirst(), shareSize());
         rbf_->setEvaluationPoints(at);
     }
     else
