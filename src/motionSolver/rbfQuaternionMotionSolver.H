@@ -160,7 +160,10 @@ Usage
     and 32 a cell, are kept between steps).  The warning or the FatalError
     names the time and counts the invalid cells, the wrong face pyramids
     (as checkMesh counts them), the faces of zero area and the faces more
-    than 90 degrees non-orthogonal.  checkMesh's other checks (aspect
+    than 90 degrees non-orthogonal, and gives the centre of the worst
+    invalid cell (the smallest ratio of moved to previous volume) with its
+    distances to the two closest moving or static patches (the same in
+    parallel as in serial).  checkMesh's other checks (aspect
     ratio, skewness, ...) are not part of it, as they are not of
     checkMeshMotion.  With the debug switch (DebugSwitches { rbfQuaternion
     1; } and libs ("librbfQuaternion.so") in system/controlDict) every step
@@ -214,6 +217,7 @@ SourceFiles
 
 #include <memory>
 #include <vector>
+#include <string>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -322,6 +326,17 @@ class rbfQuaternionMotionSolver
         //- Check the mesh of the moved points (checkMotion warn or stop:
         //  a warning or a FatalError with the failures' counts)
         void checkMovedMesh(const pointField& newPoints);
+
+        //- For the check's message: where the worst invalid cell (flagged
+        //  in badCell) is, and how far from the two closest moving or
+        //  static patches (collective)
+        std::string worstCellText
+        (
+            const pointField& newPoints,
+            const vectorField& cellCtrs,
+            const scalarField& cellVols,
+            const std::vector<unsigned char>& badCell
+        ) const;
 
         //- Read the patch selections and motions
         void readPatches();

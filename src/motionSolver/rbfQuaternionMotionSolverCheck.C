@@ -22,7 +22,10 @@ Description
     with their eleven reductions, the per-face master flags.  On a valid
     mesh the whole check is one pass over the cells and one over the faces,
     and one reduction; when something fails, the cells flagged in that
-    pass are counted and all counts reduced for the message.
+    pass are counted and all counts reduced for the message, which also
+    says where the worst flagged cell is (worstCellText: the smallest ratio
+    of moved to previous volume, reduced over the processors, and the
+    distances to the two closest moving or static patches).
 
     With the class's debug switch on (DebugSwitches { rbfQuaternion 1; }
     in system/controlDict, the library loaded with libs there), every step
@@ -194,10 +197,94 @@ Foam::labelList countFailures
     return n;
 }
 
+
+// The worst invalid cell: the smallest ratio of its moved volume to its
+// volume before the step, then its moved centre; the smaller ratio wins a
+// reduction over the processors (the centre breaks a tie)
+typedef Foam::FixedList<Foam::scalar, 4> worstCell;
+
+struct worstCellOp
+{
+    worstCell operator()(const worstCell& a, const worstCell& b) const
+    {
+        for (int i = 0; i < 4; ++i)
+        {
+            if (a[i] != b[i])
+            {
+                return a[i] < b[i] ? a : b;
+            }
+        }
+        return a;
+    }
+};
+
 } // End anonymous namespace
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+std::string Foam::rbfQuaternionMotionSolver::worstCellText
+(
+    const pointField& newPoints,
+    const vectorField& cellCtrs,
+    const scalarField& cellVols,
+    const std::vector<unsigned char>& badCell
+) const
+{
+    const polyMesh& m = mesh();
+    const scalarField& oldVols = m.cellVolumes();
+
+    worstCell worst(VGREAT);
+    forAll(cellVols, celli)
+    {
+        if (badCell[celli] != 0)
+        {
+            const scalar ratio = cellVols[celli]/max(oldVols[celli], VSMALL);
+            const point& c = cellCtrs[celli];
+            worstCell here;
+            here[0] = ratio;
+            here[1] = c.x();
+            here[2] = c.y();
+            here[3] = c.z();
+            worst = worstCellOp()(worst, here);
+        }
+    }
+    reduce(worst, worstCellOp());
+    const point c(worst[1], worst[2], worst[3]);
+
+    // Its distance to each moving and static patch (their moved points):
+    // the smallest over the processors, whatever the decomposition
+    labelList patchIDs(movingPatchIDs_);
+    patchIDs.append(staticPatchIDs_);
+    scalarList dist(patchIDs.size(), VGREAT);
+    forAll(patchIDs, i)
+    {
+        for (const label pointi : m.boundaryMesh()[patchIDs[i]].meshPoints())
+        {
+            dist[i] = min(dist[i], mag(newPoints[pointi] - c));
+        }
+    }
+    Pstream::listCombineGather(dist, minEqOp<scalar>());
+    Pstream::listCombineScatter(dist);
+
+    OStringStream os;
+    os  << "; the worst cell (moved volume " << sig(worst[0]).c_str()
+        << " of its volume before the step) is centred at ("
+        << sig(c.x() + 0.0, 4).c_str() << ' ' << sig(c.y() + 0.0, 4).c_str()
+        << ' ' << sig(c.z() + 0.0, 4).c_str() << ')';
+    // The two closest patches, closest first
+    labelList order;
+    sortedOrder(dist, order);
+    for (label k = 0; k < min(order.size(), label(2)); ++k)
+    {
+        const label i = order[k];
+        os  << (k == 0 ? ", " : " and ") << sig(dist[i]).c_str()
+            << " from " << (i < movingPatchIDs_.size() ? "moving" : "static")
+            << " patch " << m.boundaryMesh()[patchIDs[i]].name();
+    }
+    return os.str();
+}
+
 
 void Foam::rbfQuaternionMotionSolver::checkMovedMesh
 (
@@ -295,7 +382,8 @@ void Foam::rbfQuaternionMotionSolver::checkMovedMesh
         << n[NKINDS + 1] << " with wrongly oriented face pyramids), "
         << n[PYRAMID] << " wrongly oriented face pyramids, " << n[AREA]
         << " faces of zero area, " << n[NONORTHO]
-        << " faces more than 90 degrees non-orthogonal";
+        << " faces more than 90 degrees non-orthogonal"
+        << worstCellText(newPoints, cellCtrs, cellVols, badCell).c_str();
 
     if (checkMotion_ == "stop")
     {

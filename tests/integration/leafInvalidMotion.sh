@@ -5,7 +5,12 @@
 #   - checkMotion warn (default): a warning at every step whose mesh is
 #     invalid, from the first step at which checkMesh fails;
 #   - checkMotion stop: a FatalError at that same step, before the mesh is
-#     moved, and no time directory written from then on.
+#     moved, and no time directory written from then on;
+#   - the message says where the worst invalid cell is: its volume ratio and
+#     centre are those of the most shrunk cell of the written mesh (front
+#     plane triangles, time before and at the first invalid step), its
+#     distances to the leaf and the circle those of the written points;
+#   - on 2 processors the stop message is the serial one, word for word.
 #------------------------------------------------------------------------------
 # shellcheck disable=SC1091
 . "$(dirname "$0")/testFunctions"
@@ -18,8 +23,9 @@ setCase()
 
 warnCase="$(freshCase sycamoreLeaf leafInvalidWarn)"
 stopCase="$(freshCase sycamoreLeaf leafInvalidStop)"
+parCase="$(freshCase sycamoreLeaf leafInvalidStopParallel)"
 
-for c in "$warnCase" "$stopCase"
+for c in "$warnCase" "$stopCase" "$parCase"
 do
     (
         cd "$c" || exit 1
@@ -27,6 +33,10 @@ do
     ) || fail "could not edit $c"
 done
 (cd "$stopCase" && setCase checkMotion stop) || fail "could not set checkMotion"
+(cd "$parCase" && setCase checkMotion stop) || fail "could not set checkMotion"
+# every step written, for the check of where the worst cell is
+foamDictionary "$warnCase/system/controlDict" -entry writeInterval -set 1 \
+    >/dev/null || fail "could not set writeInterval"
 
 # Allrun fails at its final checkMesh (warn) or in moveDynamicMesh (stop)
 (cd "$warnCase" && ./Allrun -coarse -angle 70 > log.Allrun 2>&1)
@@ -51,6 +61,67 @@ then
 else
     fail "stop: no FatalError at time $first"; grep -A6 "FATAL" "$log" | head -10
 fi
+# Where: the message's worst cell against the written meshes
+worst="$(grep -m1 "at time $first the motion gives an invalid mesh" \
+         "$warnCase/log.moveDynamicMesh")"
+PYTHONPATH="$RBFQ_TOP/tutorials/sycamoreLeaf/study" /usr/bin/python3 - \
+    "$warnCase" "$first" "$worst" <<'PYEOF' \
+    && pass "where: the worst cell's volume ratio, centre and distances are those of the written mesh" \
+    || fail "where: the message's worst cell is not the written mesh's"
+import re, sys
+import numpy as np
+from leafStudy import Mesh2D, read_points
+case, first, line = sys.argv[1], sys.argv[2], sys.argv[3]
+m = re.search(r"the worst cell \(moved volume ([-0-9.e+]+) of its volume before"
+              r" the step\) is centred at \(([-0-9.e+]+) ([-0-9.e+]+) [-0-9.e+]+\),"
+              r" ([0-9.e+-]+) from moving patch leaf and ([0-9.e+-]+) from static"
+              r" patch outer", line)
+assert m, "no worst cell in: " + line
+ratio, cx, cy, dleaf, douter = map(float, m.groups())
+mesh = Mesh2D(case)
+def plane(t):
+    P = read_points("%s/%s/polyMesh/points" % (case, t))
+    T = np.array(mesh.tri_faces)
+    a, b, c = P[T[:, 0], :2], P[T[:, 1], :2], P[T[:, 2], :2]
+    area = 0.5*((b - a)[:, 0]*(c - a)[:, 1] - (b - a)[:, 1]*(c - a)[:, 0])
+    return P, area, (a + b + c)/3
+P0, A0, _ = plane(int(first) - 1)
+P1, A1, C1 = plane(first)
+r = A1/A0
+i = int(np.argmin(r))
+print("  worst written cell: ratio %.4g at (%.4g %.4g); message: %.4g at (%.4g %.4g)"
+      % (r[i], C1[i, 0], C1[i, 1], ratio, cx, cy))
+assert r[i] < 0 and abs(r[i] - ratio) <= 2e-3*abs(ratio), "ratio"
+assert np.hypot(C1[i, 0] - cx, C1[i, 1] - cy) < 1e-3, "centre"
+# the distances: to the patches' moved points (the cell centre's z is the
+# mid-plane; the patch points lie on both planes)
+c = np.array([cx, cy, 0.5*(P1[:, 2].min() + P1[:, 2].max())])
+def patch_dist(name):
+    s, n = mesh.patches[name]
+    from leafStudy import read_faces
+    faces = read_faces(case + "/constant/polyMesh/faces")
+    pts = sorted({p for f in faces[s:s + n] for p in f})
+    return float(np.sqrt(((P1[pts] - c)**2).sum(axis=1)).min())
+for name, d in (("leaf", dleaf), ("outer", douter)):
+    e = patch_dist(name)
+    print("  distance to %s: %.4g written, %.3g in the message" % (name, e, d))
+    assert abs(e - d) <= 6e-3*d, name
+PYEOF
+
+# 2 processors: the same message
+(cd "$parCase" && ./Allrun -coarse -parallel -angle 70 > log.Allrun 2>&1) \
+    && fail "stop, 2 processors: Allrun succeeded"
+serialMsg="$(grep -h -m1 "the motion gives an invalid mesh" "$log")"
+# (a parallel FatalError's lines begin with the processors' numbers)
+parMsg="$(grep -h -m1 "the motion gives an invalid mesh" "$parCase"/log.moveDynamicMesh* \
+          | sed 's/^\(\[[0-9]*\] \)*//')"
+if [ -n "$serialMsg" ] && [ "$serialMsg" = "$parMsg" ]
+then
+    pass "stop, 2 processors: the serial message"
+else
+    fail "stop, 2 processors: '$parMsg' is not the serial '$serialMsg'"
+fi
+
 last="$(cd "$stopCase" && foamListTimes -latestTime 2>/dev/null | tail -1)"
 if [ -n "$last" ] && [ "$last" -lt "$first" ]
 then
