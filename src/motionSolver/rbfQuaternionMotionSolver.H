@@ -126,8 +126,8 @@ Usage
     Where:
     \table
         Property      | Description                         | Type | Reqd | Deflt
-        movingPatches | dictionary patch -> motion, or list of names (motion from pointDisplacement) | dict/wordList | yes |
-        staticPatches | patches that do not move            | wordList | no | all non-constraint patches not moving
+        movingPatches | dictionary patch -> motion, or list of patches (motion from pointDisplacement) | dict/wordRes | yes |
+        staticPatches | patches that do not move            | wordRes | no | all non-constraint patches not moving
         method        | rbf, hybrid or rigidMotionRbf       | word   | no  | hybrid
         kernel        | RBF kernel (see below)              | word   | yes |
         supportRadius | support radius of a compact kernel  | scalar | compact kernels |
@@ -150,6 +150,15 @@ Usage
         rotationTaper | rigidMotionRbf: reach of the rotations' taper near another body that turns differently (0: none) | scalar | no | a quarter of the moving patches' extent
         checkMotion   | a step that gives an invalid mesh: warn, stop (FatalError, mesh not moved) or none | word | no | warn
     \endtable
+
+    Patches: movingPatches (its keys or its list) and staticPatches take
+    patch names, patch groups (e.g. wall) and quoted regular expressions
+    ("flap.*"), as OpenFOAM's own patch lists do.  A group or a pattern
+    leaves out processor and constraint patches; in staticPatches it also
+    leaves out the moving patches (a moving patch named there is an
+    error).  A selector that selects nothing, or a patch that two entries
+    of the movingPatches dictionary select, is a FatalIOError.  The log
+    lists the patches selected.
 
     checkMotion: every step, before the mesh moves, every cell and face of
     the moved mesh is checked against polyMesh::checkMeshMotion's criteria

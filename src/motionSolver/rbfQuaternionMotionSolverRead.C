@@ -99,19 +99,35 @@ void Foam::rbfQuaternionMotionSolver::readPatches()
             << exit(FatalIOError);
     }
 
-    wordList movingNames;
-    const dictionary* motionsDict = nullptr;
+    // The selectors: patch names, patch groups or (quoted) regular
+    // expressions, as OpenFOAM's own patch lists take them; with a
+    // dictionary, each with its motion
+    List<wordRe> movingSelectors;
+    List<const dictionary*> selectorMotions;
     if (ePtr->isDict())
     {
-        motionsDict = &ePtr->dict();
-        movingNames = motionsDict->toc();
+        for (const entry& e : ePtr->dict())
+        {
+            if (!e.isDict())
+            {
+                FatalIOErrorInFunction(ePtr->dict())
+                    << "rbfQuaternion: entry '" << e.keyword()
+                    << "' of 'movingPatches' is not a dictionary." << nl
+                    << "Each moving patch takes a dictionary with its"
+                    << " solidBodyMotionFunction, or {} for a motion from"
+                    << " pointDisplacement." << nl << exit(FatalIOError);
+            }
+            movingSelectors.append(wordRe(e.keyword()));
+            selectorMotions.append(&e.dict());
+        }
     }
     else
     {
-        movingNames = d.get<wordList>("movingPatches");
+        movingSelectors = d.get<List<wordRe>>("movingPatches");
+        selectorMotions.setSize(movingSelectors.size(), nullptr);
     }
 
-    if (movingNames.empty())
+    if (movingSelectors.empty())
     {
         FatalIOErrorInFunction(d)
             << "rbfQuaternion: 'movingPatches' is empty." << nl
@@ -119,57 +135,115 @@ void Foam::rbfQuaternionMotionSolver::readPatches()
             << exit(FatalIOError);
     }
 
-    auto patchIndex = [&](const word& name, const char* keyword) -> label
+    // The patches a selector names: a patch of that name, the patches of a
+    // group of that name, or those whose name or a group matches a pattern.
+    // A patch named literally must be a wall-like patch; processor and
+    // constraint patches (empty, symmetry, wedge, cyclic, ...) that a group
+    // or a pattern takes in are left out.
+    auto selectPatches = [&](const wordRe& sel, const char* keyword)
     {
-        const label patchi = pbm.findPatchID(name);
-        if (patchi < 0 || isA<processorPolyPatch>(pbm[patchi]))
+        labelList ids;
+        const label named = sel.isPattern() ? -1 : pbm.findPatchID(sel);
+        forAll(pbm, patchi)
         {
+            const polyPatch& pp = pbm[patchi];
+            bool match = sel.match(pp.name());
+            for (const word& g : pp.inGroups())
+            {
+                match = match || sel.match(g);
+            }
+            if (!match || isA<processorPolyPatch>(pp))
+            {
+                continue;
+            }
+            if (polyPatch::constraintType(pp.type()))
+            {
+                if (patchi == named)
+                {
+                    FatalIOErrorInFunction(d)
+                        << "rbfQuaternion: patch '" << pp.name() << "' in '"
+                        << keyword << "' is of constraint type " << pp.type()
+                        << " and cannot be a moving or static patch." << nl
+                        << exit(FatalIOError);
+                }
+                continue;
+            }
+            ids.append(patchi);
+        }
+        if (ids.empty())
+        {
+            wordList groups(pbm.groupPatchIDs().sortedToc());
             FatalIOErrorInFunction(d)
-                << "rbfQuaternion: unknown patch '" << name << "' in '"
-                << keyword << "'." << nl
+                << "rbfQuaternion: unknown patch '" << sel.c_str() << "' in '"
+                << keyword << "' (no patch, patch group or, for a quoted"
+                << " regular expression, matching patch)." << nl
                 << "Valid patches: " << flatOutput(userPatchNames(pbm)) << nl
+                << "Patch groups: " << flatOutput(groups) << nl
                 << exit(FatalIOError);
         }
-        if (polyPatch::constraintType(pbm[patchi].type()))
-        {
-            FatalIOErrorInFunction(d)
-                << "rbfQuaternion: patch '" << name << "' in '" << keyword
-                << "' is of constraint type " << pbm[patchi].type()
-                << " and cannot be a moving or static patch." << nl
-                << exit(FatalIOError);
-        }
-        return patchi;
+        return ids;
     };
 
-    movingPatchIDs_.setSize(movingNames.size());
-    patchMotions_.clear();
-    patchMotions_.setSize(movingNames.size());
-    forAll(movingNames, m)
+    DynamicList<label> moving;
+    DynamicList<label> fromSelector;
+    forAll(movingSelectors, seli)
     {
-        movingPatchIDs_[m] = patchIndex(movingNames[m], "movingPatches");
-
-        if (motionsDict)
+        const labelList ids
+        (
+            selectPatches(movingSelectors[seli], "movingPatches")
+        );
+        for (const label patchi : ids)
         {
-            const dictionary& pd = motionsDict->subDict(movingNames[m]);
-            if (pd.found("solidBodyMotionFunction"))
+            const label k = moving.find(patchi);
+            if (k < 0)
             {
-                patchMotions_.set
-                (
-                    m,
-                    solidBodyMotionFunction::New(pd, mesh().time())
-                );
+                moving.append(patchi);
+                fromSelector.append(seli);
             }
-            else if (!pd.empty())
+            else if (selectorMotions[seli] && fromSelector[k] != seli)
             {
-                FatalIOErrorInFunction(pd)
-                    << "rbfQuaternion: the motion of moving patch '"
-                    << movingNames[m] << "' has no 'solidBodyMotionFunction'."
-                    << nl << "Give one (e.g. rotatingMotion, linearMotion,"
-                    << " multiMotion, tabulated6DoFMotion), or leave the"
-                    << " dictionary empty to take the motion from"
-                    << " 0/pointDisplacement." << nl
+                FatalIOErrorInFunction(d)
+                    << "rbfQuaternion: patch '" << pbm[patchi].name()
+                    << "' is selected by both '"
+                    << movingSelectors[fromSelector[k]].c_str() << "' and '"
+                    << movingSelectors[seli].c_str()
+                    << "' in 'movingPatches': give it one motion." << nl
                     << exit(FatalIOError);
             }
+        }
+    }
+    movingPatchIDs_.transfer(moving);
+
+    wordList movingNames(movingPatchIDs_.size());
+    patchMotions_.clear();
+    patchMotions_.setSize(movingPatchIDs_.size());
+    forAll(movingPatchIDs_, m)
+    {
+        movingNames[m] = pbm[movingPatchIDs_[m]].name();
+        const dictionary* pdPtr = selectorMotions[fromSelector[m]];
+        if (!pdPtr)
+        {
+            continue;
+        }
+        const dictionary& pd = *pdPtr;
+        if (pd.found("solidBodyMotionFunction"))
+        {
+            patchMotions_.set
+            (
+                m,
+                solidBodyMotionFunction::New(pd, mesh().time())
+            );
+        }
+        else if (!pd.empty())
+        {
+            FatalIOErrorInFunction(pd)
+                << "rbfQuaternion: the motion of moving patch '"
+                << movingNames[m] << "' has no 'solidBodyMotionFunction'."
+                << nl << "Give one (e.g. rotatingMotion, linearMotion,"
+                << " multiMotion, tabulated6DoFMotion), or leave the"
+                << " dictionary empty to take the motion from"
+                << " 0/pointDisplacement." << nl
+                << exit(FatalIOError);
         }
     }
 
@@ -214,19 +288,30 @@ void Foam::rbfQuaternionMotionSolver::readPatches()
     // Static patches: given, or every other non-constraint patch
     if (d.found("staticPatches"))
     {
-        const wordList names(d.get<wordList>("staticPatches"));
-        staticPatchIDs_.setSize(names.size());
-        forAll(names, i)
+        // A moving patch named here is an error; one that a group or a
+        // pattern takes in stays moving
+        DynamicList<label> ids;
+        for (const wordRe& sel : d.get<List<wordRe>>("staticPatches"))
         {
-            staticPatchIDs_[i] = patchIndex(names[i], "staticPatches");
-            if (movingPatchIDs_.found(staticPatchIDs_[i]))
+            for (const label patchi : selectPatches(sel, "staticPatches"))
             {
-                FatalIOErrorInFunction(d)
-                    << "rbfQuaternion: patch '" << names[i]
-                    << "' is both moving and static." << nl
-                    << exit(FatalIOError);
+                if (!movingPatchIDs_.found(patchi))
+                {
+                    if (!ids.found(patchi))
+                    {
+                        ids.append(patchi);
+                    }
+                }
+                else if (!sel.isPattern() && sel == pbm[patchi].name())
+                {
+                    FatalIOErrorInFunction(d)
+                        << "rbfQuaternion: patch '" << pbm[patchi].name()
+                        << "' is both moving and static." << nl
+                        << exit(FatalIOError);
+                }
             }
         }
+        staticPatchIDs_.transfer(ids);
     }
     else
     {
@@ -250,6 +335,15 @@ void Foam::rbfQuaternionMotionSolver::readPatches()
     {
         checkNotSliding(patchi);
     }
+
+    // What the names, groups and patterns selected
+    wordList staticNames(staticPatchIDs_.size());
+    forAll(staticPatchIDs_, i)
+    {
+        staticNames[i] = pbm[staticPatchIDs_[i]].name();
+    }
+    Info<< "rbfQuaternion: moving patches " << flatOutput(movingNames)
+        << ", static patches " << flatOutput(staticNames) << endl;
 }
 
 

@@ -81,6 +81,33 @@ grep -q "leaf" log.bad.unknownStaticPatch && pass "unknown patch lists the patch
 badCase unknownMovingPatch "unknown patch 'wing' in 'movingPatches'" \
     "movingPatches|-set|(wing)"
 
+badCase unmatchedPattern "unknown patch 'wing.\*' in 'movingPatches'" \
+    'movingPatches|-set|("wing.*")'
+grep -q "Patch groups:" log.bad.unmatchedPattern && pass "unmatchedPattern lists the groups" \
+    || fail "unmatchedPattern: groups not listed"
+
+# A patch that two entries of movingPatches select: two motions
+cp dynamicMeshDict.good constant/dynamicMeshDict
+/usr/bin/python3 - constant/dynamicMeshDict <<'PYEOF' || fail "twoMotions: could not edit the dictionary"
+import re, sys
+text = open(sys.argv[1]).read()
+new, n = re.subn(r'(movingPatches\s*\{)', r'\1\n        "l.*" {}', text)
+assert n == 1
+open(sys.argv[1], 'w').write(new)
+PYEOF
+rm -rf 1
+if moveDynamicMesh > log.bad.twoMotions 2>&1
+then
+    fail "twoMotions: exit code 0"
+elif grep -q "FOAM FATAL IO ERROR" log.bad.twoMotions \
+  && grep -q "patch 'leaf' is selected by both 'l.\*' and 'leaf'" log.bad.twoMotions \
+  && [ ! -d 1 ]
+then
+    pass "twoMotions: patch 'leaf' is selected by both 'l.*' and 'leaf'"
+else
+    fail "twoMotions: no such error"; grep -A6 "FOAM FATAL" log.bad.twoMotions | head -8
+fi
+
 badCase missingKernel "kernel.*not found|not found.*kernel" \
     "kernel|-remove"
 

@@ -28,10 +28,8 @@ mesh="$(leafMeshCase reductionMesh 2)" \
 # reducedCase name endTime
 reducedCase()
 {
-    local dir="$RBFQ_TEST_DIR/$1"
-    rm -rf "$dir"
-    mkdir -p "$dir"
-    cp -r "$mesh/0" "$mesh/constant" "$mesh/system" "$dir"
+    local dir
+    dir="$(copyCase "$mesh" "$1")" || { fail "could not copy $mesh"; return 1; }
     (
         cd "$dir" || exit 1
         local d=constant/dynamicMeshDict c=system/controlDict

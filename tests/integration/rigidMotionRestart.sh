@@ -28,10 +28,8 @@ mesh="$(leafMeshCase rigidRestartMesh 2)" \
 # rigidCase name endTime: a copy of the mesh case set up for rigidMotionRbf
 rigidCase()
 {
-    local dir="$RBFQ_TEST_DIR/$1"
-    rm -rf "$dir"
-    mkdir -p "$dir"
-    cp -r "$mesh/0" "$mesh/constant" "$mesh/system" "$dir"
+    local dir
+    dir="$(copyCase "$mesh" "$1")" || { fail "could not copy $mesh"; return 1; }
     (
         cd "$dir" || exit 1
         local c=system/controlDict
