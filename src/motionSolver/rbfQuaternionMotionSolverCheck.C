@@ -252,8 +252,9 @@ std::string Foam::rbfQuaternionMotionSolver::worstCellText
     reduce(worst, worstCellOp());
     const point c(worst[1], worst[2], worst[3]);
 
-    // Its distance to each moving and static patch (their moved points):
-    // the smallest over the processors, whatever the decomposition
+    // Its distance to each moving and static patch (their moved points; in
+    // a 2D case in the plane): the smallest over the processors, whatever
+    // the decomposition
     labelList patchIDs(movingPatchIDs_);
     patchIDs.append(staticPatchIDs_);
     scalarList dist(patchIDs.size(), VGREAT);
@@ -261,7 +262,12 @@ std::string Foam::rbfQuaternionMotionSolver::worstCellText
     {
         for (const label pointi : m.boundaryMesh()[patchIDs[i]].meshPoints())
         {
-            dist[i] = min(dist[i], mag(newPoints[pointi] - c));
+            vector r(newPoints[pointi] - c);
+            if (emptyDir_ >= 0)
+            {
+                r[emptyDir_] = 0;
+            }
+            dist[i] = min(dist[i], mag(r));
         }
     }
     Pstream::listCombineGather(dist, minEqOp<scalar>());

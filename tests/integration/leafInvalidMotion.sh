@@ -9,7 +9,8 @@
 #   - the message says where the worst invalid cell is: its volume ratio and
 #     centre are those of the most shrunk cell of the written mesh (front
 #     plane triangles, time before and at the first invalid step), its
-#     distances to the leaf and the circle those of the written points;
+#     distances to the leaf and the circle (in the plane) those of the
+#     written points;
 #   - on 2 processors the stop message is the serial one, word for word.
 #------------------------------------------------------------------------------
 # shellcheck disable=SC1091
@@ -93,15 +94,14 @@ print("  worst written cell: ratio %.4g at (%.4g %.4g); message: %.4g at (%.4g %
       % (r[i], C1[i, 0], C1[i, 1], ratio, cx, cy))
 assert r[i] < 0 and abs(r[i] - ratio) <= 2e-3*abs(ratio), "ratio"
 assert np.hypot(C1[i, 0] - cx, C1[i, 1] - cy) < 1e-3, "centre"
-# the distances: to the patches' moved points (the cell centre's z is the
-# mid-plane; the patch points lie on both planes)
-c = np.array([cx, cy, 0.5*(P1[:, 2].min() + P1[:, 2].max())])
+# the distances: to the patches' moved points, in the plane
+c = np.array([cx, cy])
 def patch_dist(name):
     s, n = mesh.patches[name]
     from leafStudy import read_faces
     faces = read_faces(case + "/constant/polyMesh/faces")
     pts = sorted({p for f in faces[s:s + n] for p in f})
-    return float(np.sqrt(((P1[pts] - c)**2).sum(axis=1)).min())
+    return float(np.sqrt(((P1[pts, :2] - c)**2).sum(axis=1)).min())
 for name, d in (("leaf", dleaf), ("outer", douter)):
     e = patch_dist(name)
     print("  distance to %s: %.4g written, %.3g in the message" % (name, e, d))
