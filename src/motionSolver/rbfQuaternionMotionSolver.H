@@ -136,7 +136,7 @@ Usage
         solver        | automatic, cholesky or indefinite   | word   | no  | automatic
         regularization| added to the RBF matrix's diagonal  | scalar | no  | 0
         maxConditionNumber | largest accepted condition estimate | scalar | no | 1e12
-        evaluationCache | MiB per processor for the kernel values at the mesh points, stored once instead of computed every step (0: never) | scalar | no | 512
+        evaluationCache | MiB per processor for the kernel values at the mesh points, stored once instead of computed every step (past it, those of the first points that fit; 0: never) | scalar | no | 512
         weight        | hybrid weighting function           | word   | hybrid | Gaussian
         weightShapeParameter | shape parameter of the weight | scalar | no | 1
         hybridBlend   | hybrid: gapAware (w falls to 0 where the closest body switches) or thesis | word | no | gapAware

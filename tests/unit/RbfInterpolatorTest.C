@@ -670,23 +670,44 @@ TEST(RbfInterpolator, StoredEvaluationEqualsTheLoopAndIgnoresThePointOrder)
         }
     }
 
-    // 400 centres at 1000 points (1024 stored, in blocks of 256): 3.1 MiB.
-    // Stored under the default limit, not under 3 MiB (the loop's values,
-    // to the last bit), nor with 0
+    // 400 centres at 1000 points (4 blocks of 256, 0.78 MiB each): all
+    // stored under the default limit; under 3 MiB the first 3 blocks,
+    // the 4th computed each time, with the same values to the last bit
+    // (in either kind of evaluation); under 0.5 MiB none, and the loop's
+    // values to the last bit
     const rbfq::PointArray many = randomCloud(400, 105);
     const rbfq::PointArray data = randomCloud(400, 106, -1, 1);
-    rbfq::PointArray lb;
+    rbfq::PointArray lb, sAll;
+    rbfq::RowMatrix rAll;
     {
         rbfq::RbfInterpolator big(many, kernel("WendlandC2", 1, 1.5));
         big.setEvaluationPoints(x);
         EXPECT_TRUE(big.cachedEvaluation());
+        EXPECT_EQ(big.storedEvaluationPoints(), x.rows());
+        big.fit(data);
+        big.evaluateAtPoints(sAll);
+        big.evaluateAtPoints(100, 800, rAll);
+        big.evaluate(x, lb);
+        EXPECT_LT(maxRelativeError(sAll, lb), 1e-12);
+    }
+    {
+        rbfq::RbfOptions opt;
+        opt.evaluationCacheMiB = 3.0;
+        rbfq::RbfInterpolator big(many, kernel("WendlandC2", 1, 1.5), opt);
+        big.setEvaluationPoints(x);
+        EXPECT_TRUE(big.cachedEvaluation());
+        EXPECT_EQ(big.storedEvaluationPoints(), 768);
         big.fit(data);
         rbfq::PointArray sb;
         big.evaluateAtPoints(sb);
-        big.evaluate(x, lb);
-        EXPECT_LT(maxRelativeError(sb, lb), 1e-12);
+        EXPECT_EQ(sb, sAll);
+        // points 100 to 899: across the last stored block and the
+        // computed one
+        rbfq::RowMatrix rb;
+        big.evaluateAtPoints(100, 800, rb);
+        EXPECT_EQ(rb, rAll);
     }
-    for (const double mib : {3.0, 0.0})
+    for (const double mib : {0.5, 0.0})
     {
         SCOPED_TRACE("evaluationCacheMiB " + std::to_string(mib));
         rbfq::RbfOptions opt;
@@ -694,6 +715,7 @@ TEST(RbfInterpolator, StoredEvaluationEqualsTheLoopAndIgnoresThePointOrder)
         rbfq::RbfInterpolator big(many, kernel("WendlandC2", 1, 1.5), opt);
         big.setEvaluationPoints(x);
         EXPECT_FALSE(big.cachedEvaluation());
+        EXPECT_EQ(big.storedEvaluationPoints(), 0);
         big.fit(data);
         rbfq::PointArray sb;
         big.evaluateAtPoints(sb);

@@ -481,6 +481,31 @@ bool rbfq::RbfInterpolator::factorizeSparse(double& maxAbs)
 }
 
 
+void rbfq::RbfInterpolator::kernelBlock
+(
+    const Eigen::Index start,
+    double* phi
+) const
+{
+    const int n = nCentres();
+    const Eigen::Index len = std::min(cacheBlock, evalPoints_.rows() - start);
+    const auto px = evalPoints_.col(0).segment(start, len).array();
+    const auto py = evalPoints_.col(1).segment(start, len).array();
+    const auto pz = evalPoints_.col(2).segment(start, len).array();
+    Eigen::ArrayXd r(cacheBlock);
+    for (int j = 0; j < n; ++j)
+    {
+        r.head(len) =
+        (
+            (cx_[j] - px).square()
+          + (cy_[j] - py).square()
+          + (cz_[j] - pz).square()
+        ).sqrt();
+        kernel_->values(r.data(), phi + j*cacheBlock, int(len));
+    }
+}
+
+
 void rbfq::RbfInterpolator::setEvaluationPoints(const PointArray& x)
 {
     evalPoints_ = x;
@@ -488,41 +513,30 @@ void rbfq::RbfInterpolator::setEvaluationPoints(const PointArray& x)
     stencilIndex_.clear();
     stencilPhi_.clear();
     evalPhi_.resize(0, 0);
+    nStoredBlocks_ = 0;
     if (!useTree_)
     {
-        // Small enough: the kernel values, once (as evaluate() computes
-        // them), instead of every step
+        // The kernel values of as many blocks of cacheBlock points as fit
+        // in evaluationCacheMiB, once, instead of every step; the other
+        // blocks' are computed each step by the same code (so a point's
+        // value is the same, to the bit, whether its block is stored)
         const int n = nCentres();
         const Eigen::Index nBlocks = (x.rows() + cacheBlock - 1)/cacheBlock;
-        const double cacheMiB =
-            double(nBlocks*cacheBlock)*n*sizeof(double)/(1024.0*1024.0);
-        if (cacheMiB <= options_.evaluationCacheMiB)
+        const double blockMiB =
+            double(cacheBlock)*n*sizeof(double)/(1024.0*1024.0);
+        nStoredBlocks_ = std::min
+        (
+            nBlocks,
+            Eigen::Index(std::floor(options_.evaluationCacheMiB/blockMiB))
+        );
+        if (nStoredBlocks_ > 0)
         {
-            // Block b of cacheBlock points: columns b*n .. b*n + n - 1,
-            // contiguous, so that each step reads it in one sweep
-            evalPhi_.setZero(cacheBlock, nBlocks*n);
-            Eigen::ArrayXd r(cacheBlock);
-            for (Eigen::Index b = 0; b < nBlocks; ++b)
+            // Block b: columns b*n .. b*n + n - 1, contiguous, so that each
+            // step reads it in one sweep
+            evalPhi_.setZero(cacheBlock, nStoredBlocks_*n);
+            for (Eigen::Index b = 0; b < nStoredBlocks_; ++b)
             {
-                const Eigen::Index start = b*cacheBlock;
-                const Eigen::Index len =
-                    std::min(cacheBlock, x.rows() - start);
-                const auto px = x.col(0).segment(start, len).array();
-                const auto py = x.col(1).segment(start, len).array();
-                const auto pz = x.col(2).segment(start, len).array();
-                for (int j = 0; j < n; ++j)
-                {
-                    r.head(len) =
-                    (
-                        (cx_[j] - px).square()
-                      + (cy_[j] - py).square()
-                      + (cz_[j] - pz).square()
-                    ).sqrt();
-                    kernel_->values
-                    (
-                        r.data(), evalPhi_.col(b*n + j).data(), int(len)
-                    );
-                }
+                kernelBlock(b*cacheBlock, evalPhi_.col(b*n).data());
             }
         }
         return;
@@ -570,6 +584,7 @@ void rbfq::RbfInterpolator::evaluateCached
     // Each point's sum runs over the centres in order, whatever block it is
     // in: a point gets the same value whichever processor holds it
     Eigen::MatrixXd acc(cacheBlock, m);
+    Eigen::MatrixXd computed;
     double b[4];
     for
     (
@@ -580,7 +595,24 @@ void rbfq::RbfInterpolator::evaluateCached
     {
         const Eigen::Index from = std::max(first, start);
         const Eigen::Index to = std::min(end, start + cacheBlock);
-        const double* phi = evalPhi_.col((start/cacheBlock)*n).data();
+        const Eigen::Index block = start/cacheBlock;
+        const double* phi = nullptr;
+        if (block < nStoredBlocks_)
+        {
+            phi = evalPhi_.col(block*n).data();
+        }
+        else
+        {
+            // Beyond the stored blocks: this block's values, now, by the
+            // code that stored the others (rows past the last point are
+            // not used)
+            if (computed.rows() == 0)
+            {
+                computed.setZero(cacheBlock, n);
+            }
+            kernelBlock(start, computed.data());
+            phi = computed.data();
+        }
         acc.setZero();
         int j = 0;
         // Four centres at a time (the same sums, fewer loads and stores)
@@ -630,6 +662,12 @@ void rbfq::RbfInterpolator::evaluateCached
             }
         }
     }
+}
+
+
+Eigen::Index rbfq::RbfInterpolator::storedEvaluationPoints() const
+{
+    return std::min(nStoredBlocks_*cacheBlock, evalPoints_.rows());
 }
 
 
@@ -993,6 +1031,7 @@ rbfq::RbfInterpolator::RbfInterpolator
     stencilIndex_(),
     stencilPhi_(),
     evalPhi_(),
+    nStoredBlocks_(0),
     weights_(),
     polyCoeffs_(),
     residual_(0),

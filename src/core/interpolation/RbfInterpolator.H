@@ -67,13 +67,18 @@ Description
     points to move), with a compact kernel and the tree, each point's
     centres within the support and their kernel values are found once
     (stencils) and evaluateAtPoints() is then a sparse product per step.
-    Without the tree, when the matrix of the kernel values at the
-    evaluation points, (evaluation points) x N doubles, fits in
-    RbfOptions::evaluationCacheMiB (default 512 MiB, per process: e.g. the
-    few hundred centres of a data reduction on a few hundred thousand
-    points) it is computed once there too, and each step is a product with
-    it; otherwise the values are computed on the fly every step, and
-    nothing of size (evaluation points) x N is stored.  For a compact
+    Without the tree, the kernel values at the evaluation points, in
+    blocks of 256 points ((evaluation points) x N doubles in all), are
+    computed once there too for as many blocks as fit in
+    RbfOptions::evaluationCacheMiB (default 512 MiB, per process: all of
+    them for e.g. the few hundred centres of a data reduction on a few
+    hundred thousand points), and each step is a product with them; the
+    other blocks' values are computed every step by the same code, so a
+    point's value is the same to the bit whether its block is stored, and
+    the cost of a step falls steadily with the memory given.  With no
+    block stored (evaluationCacheMiB below one block) every point is
+    evaluated on the fly, with nothing of size (evaluation points) x N
+    stored.  For a compact
     kernel whose support radius is less than a fifth of the centres'
     bounding-box diagonal (and N >= 64) the centres within
     the support are found with a k-d tree (PointSearch); otherwise all
@@ -275,10 +280,12 @@ class RbfInterpolator
         std::vector<int> stencilIndex_;
         std::vector<double> stencilPhi_;
 
-        //- Without the tree, when small: the kernel values at the
-        //  evaluation points (column j: centre j), computed once; empty
-        //  otherwise
+        //- Without the tree: the kernel values at the evaluation points,
+        //  in blocks of cacheBlock points (column j of a block: centre j),
+        //  computed once for the first nStoredBlocks_ blocks, those that
+        //  fit in evaluationCacheMiB; empty when none does
         Eigen::MatrixXd evalPhi_;
+        Eigen::Index nStoredBlocks_;
 
         //- Weights w_j (N x m, m the columns fitted); zero until fit()
         Eigen::MatrixXd weights_;
@@ -316,8 +323,14 @@ class RbfInterpolator
         //- Factorize Phi, sparse: the pairs of centres within the support
         bool factorizeSparse(double& maxAbs);
 
+        //- The kernel values of the block of evaluation points from start
+        //  (cacheBlock x N, column-major, into phi; rows past the last
+        //  point untouched)
+        void kernelBlock(Eigen::Index start, double* phi) const;
+
         //- The interpolant at the evaluation points first .. first +
-        //  count - 1 from evalPhi_ (out resized to count x columns)
+        //  count - 1 from the blocks' kernel values, stored or computed
+        //  (out resized to count x columns)
         template<class Out>
         void evaluateCached
         (
@@ -440,12 +453,15 @@ public:
             return sparse_;
         }
 
-        //- Are the kernel values at the evaluation points stored (the
-        //  small direct case of setEvaluationPoints)?
+        //- Are the kernel values at the evaluation points stored (all of
+        //  them or, past evaluationCacheMiB, the first blocks')?
         bool cachedEvaluation() const
         {
             return evalPhi_.size() > 0;
         }
+
+        //- How many of the evaluation points' kernel values are stored
+        Eigen::Index storedEvaluationPoints() const;
 
         //- Number of columns of the last fit (3 before the first)
         int nColumns() const
