@@ -513,7 +513,6 @@ void rbfq::RbfInterpolator::setEvaluationPoints(const PointArray& x)
     stencilIndex_.clear();
     stencilPhi_.clear();
     evalPhi_.resize(0, 0);
-    nStoredBlocks_ = 0;
     if (!useTree_)
     {
         // The kernel values of as many blocks of cacheBlock points as fit
@@ -524,17 +523,17 @@ void rbfq::RbfInterpolator::setEvaluationPoints(const PointArray& x)
         const Eigen::Index nBlocks = (x.rows() + cacheBlock - 1)/cacheBlock;
         const double blockMiB =
             double(cacheBlock)*n*sizeof(double)/(1024.0*1024.0);
-        nStoredBlocks_ = std::min
+        const Eigen::Index nStored = std::min
         (
             nBlocks,
             Eigen::Index(std::floor(options_.evaluationCacheMiB/blockMiB))
         );
-        if (nStoredBlocks_ > 0)
+        if (nStored > 0)
         {
             // Block b: columns b*n .. b*n + n - 1, contiguous, so that each
             // step reads it in one sweep
-            evalPhi_.setZero(cacheBlock, nStoredBlocks_*n);
-            for (Eigen::Index b = 0; b < nStoredBlocks_; ++b)
+            evalPhi_.setZero(cacheBlock, nStored*n);
+            for (Eigen::Index b = 0; b < nStored; ++b)
             {
                 kernelBlock(b*cacheBlock, evalPhi_.col(b*n).data());
             }
@@ -597,7 +596,7 @@ void rbfq::RbfInterpolator::evaluateCached
         const Eigen::Index to = std::min(end, start + cacheBlock);
         const Eigen::Index block = start/cacheBlock;
         const double* phi = nullptr;
-        if (block < nStoredBlocks_)
+        if (block < storedBlocks())
         {
             phi = evalPhi_.col(block*n).data();
         }
@@ -667,7 +666,13 @@ void rbfq::RbfInterpolator::evaluateCached
 
 Eigen::Index rbfq::RbfInterpolator::storedEvaluationPoints() const
 {
-    return std::min(nStoredBlocks_*cacheBlock, evalPoints_.rows());
+    return std::min(storedBlocks()*cacheBlock, evalPoints_.rows());
+}
+
+
+Eigen::Index rbfq::RbfInterpolator::storedBlocks() const
+{
+    return nCentres() > 0 ? evalPhi_.cols()/nCentres() : 0;
 }
 
 
@@ -1031,7 +1036,6 @@ rbfq::RbfInterpolator::RbfInterpolator
     stencilIndex_(),
     stencilPhi_(),
     evalPhi_(),
-    nStoredBlocks_(0),
     weights_(),
     polyCoeffs_(),
     residual_(0),

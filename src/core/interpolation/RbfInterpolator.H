@@ -282,10 +282,9 @@ class RbfInterpolator
 
         //- Without the tree: the kernel values at the evaluation points,
         //  in blocks of cacheBlock points (column j of a block: centre j),
-        //  computed once for the first nStoredBlocks_ blocks, those that
-        //  fit in evaluationCacheMiB; empty when none does
+        //  computed once for the first blocks, those that fit in
+        //  evaluationCacheMiB (storedBlocks()); empty when none does
         Eigen::MatrixXd evalPhi_;
-        Eigen::Index nStoredBlocks_;
 
         //- Weights w_j (N x m, m the columns fitted); zero until fit()
         Eigen::MatrixXd weights_;
@@ -327,6 +326,9 @@ class RbfInterpolator
         //  (cacheBlock x N, column-major, into phi; rows past the last
         //  point untouched)
         void kernelBlock(Eigen::Index start, double* phi) const;
+
+        //- How many blocks evalPhi_ holds
+        Eigen::Index storedBlocks() const;
 
         //- The interpolant at the evaluation points first .. first +
         //  count - 1 from the blocks' kernel values, stored or computed
