@@ -53,6 +53,7 @@ Foam::rbfQuaternionMotionSolver::rbfQuaternionMotionSolver
 {
     checkKeywords();
     readCheckMotion();
+    readShapeRepair();
     readPatches();
     setUp();
     readState();
@@ -71,6 +72,7 @@ Foam::rbfQuaternionMotionSolver::rbfQuaternionMotionSolver
 {
     checkKeywords();
     readCheckMotion();
+    readShapeRepair();
     readPatches();
     setUp();
     readState();
@@ -313,6 +315,13 @@ void Foam::rbfQuaternionMotionSolver::solve()
         {
             refCast<valuePointPatchVectorField>(bf[patchi]) == pd;
         }
+    }
+
+    // Cells the interpolation left badly shaped take back their reference
+    // shapes (rbfQuaternionMotionSolverRepair.C)
+    if (shapeRepair_.active)
+    {
+        repairShapes(disp);
     }
 
     // The moved mesh must be valid: never move it silently into inverted

@@ -209,6 +209,7 @@ SourceFiles
     rbfQuaternionMotionSolver.C
     rbfQuaternionMotionSolverCheck.C
     rbfQuaternionMotionSolverRead.C
+    rbfQuaternionMotionSolverRepair.C
     rbfQuaternionMotionSolverSetUp.C
 
 \*---------------------------------------------------------------------------*/
@@ -317,6 +318,28 @@ class rbfQuaternionMotionSolver
         vectorField checkCellCentres_;
         scalarField checkCellVolumes_;
 
+        //- The shape repair's settings (shapeRepair sub-dictionary)
+        struct ShapeRepairSettings
+        {
+            //- Given (the sub-dictionary is there)?
+            bool active = false;
+
+            //- Cells below this quality against their reference are
+            //  repaired
+            scalar minQuality = 0.2;
+
+            //- Rings of cells around them repaired too
+            label layers = 3;
+
+            //- Most optimiser iterations a step
+            label maxIterations = 200;
+
+            //- Larger regions are not repaired (a warning)
+            label maxCells = 100000;
+        };
+
+        ShapeRepairSettings shapeRepair_;
+
         //- The method's state (rigidMotionRbf: the branch of every
         //  centre's rotation), written with every time to
         //  <time>/uniform/rbfQuaternionState and read back on a restart;
@@ -346,6 +369,17 @@ class rbfQuaternionMotionSolver
             const scalarField& cellVols,
             const std::vector<unsigned char>& badCell
         ) const;
+
+        //- Read the shapeRepair sub-dictionary
+        void readShapeRepair();
+
+        //- Per cell, the smallest mean ratio of its tetrahedra's maps from
+        //  the reference (rbfQuaternionMotionSolverRepair.C)
+        scalarField cellShapeQualities(const pointField& newPoints) const;
+
+        //- Repair the cells below shapeRepair's minQuality: move the free
+        //  points of their region in disp (collective)
+        void repairShapes(vectorField& disp);
 
         //- Read the patch selections and motions
         void readPatches();

@@ -28,7 +28,8 @@ void Foam::rbfQuaternionMotionSolver::checkKeywords() const
         "weightShapeParameter", "hybridBlend", "checkMotion",
         "reduction", "reductionTolerance", "reselectTolerance",
         "minCentres", "maxCentres", "correctionRadius",
-        "correctionNeighbours", "rotationTaper", "evaluationCache"
+        "correctionNeighbours", "rotationTaper", "evaluationCache",
+        "shapeRepair"
     };
     wordList valid;
     for (const char* k : known)
@@ -79,6 +80,70 @@ void Foam::rbfQuaternionMotionSolver::readCheckMotion()
             << checkMotion_ << "'" << nl
             << "Valid choices for checkMotion: " << flatOutput(valid) << nl
             << exit(FatalIOError);
+    }
+}
+
+
+void Foam::rbfQuaternionMotionSolver::readShapeRepair()
+{
+    shapeRepair_ = ShapeRepairSettings();
+    const dictionary* dPtr = coeffDict().findDict("shapeRepair");
+    if (!dPtr)
+    {
+        if (coeffDict().found("shapeRepair"))
+        {
+            FatalIOErrorInFunction(coeffDict())
+                << "rbfQuaternion: 'shapeRepair' must be a dictionary, e.g."
+                << " shapeRepair { minQuality 0.2; layers 3; }" << nl
+                << exit(FatalIOError);
+        }
+        return;
+    }
+    const dictionary& d = *dPtr;
+    const wordList valid({"minQuality", "layers", "maxIterations", "maxCells"});
+    for (const word& key : d.toc())
+    {
+        if (!valid.found(key))
+        {
+            FatalIOErrorInFunction(d)
+                << "rbfQuaternion: unknown keyword '" << key
+                << "' in shapeRepair" << nl
+                << "Valid keywords: " << flatOutput(valid) << nl
+                << exit(FatalIOError);
+        }
+    }
+    ShapeRepairSettings& s = shapeRepair_;
+    s.active = true;
+    s.minQuality = d.getOrDefault<scalar>("minQuality", s.minQuality);
+    s.layers = d.getOrDefault<label>("layers", s.layers);
+    s.maxIterations = d.getOrDefault<label>("maxIterations", s.maxIterations);
+    s.maxCells = d.getOrDefault<label>("maxCells", s.maxCells);
+    const auto refuse = [&](const char* key, const char* rule)
+    {
+        FatalIOErrorInFunction(d)
+            << "rbfQuaternion: shapeRepair keyword '" << key << "' "
+            << rule << nl << exit(FatalIOError);
+    };
+    if (!(s.minQuality > 0 && s.minQuality < 1))
+    {
+        refuse
+        (
+            "minQuality",
+            "must lie between 0 and 1 (the mean ratio of a cell's"
+            " tetrahedra against their reference shape, 1 for that shape)"
+        );
+    }
+    if (s.layers < 0)
+    {
+        refuse("layers", "must be >= 0 (rings of cells around the bad ones)");
+    }
+    if (s.maxIterations < 1)
+    {
+        refuse("maxIterations", "must be >= 1");
+    }
+    if (s.maxCells < 1)
+    {
+        refuse("maxCells", "must be >= 1");
     }
 }
 
