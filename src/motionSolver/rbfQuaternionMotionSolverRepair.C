@@ -379,7 +379,10 @@ void Foam::rbfQuaternionMotionSolver::repairShapes(vectorField& disp)
         }
 
         // Tetrahedra (a, b, face centre, cell centre) with corners as
-        // sorted node lists; a < b (else the two centres swap too)
+        // sorted node lists and a < b: the same whichever way a processor
+        // stores the face (a face is reversed on one side of a processor
+        // boundary).  The order of a tetrahedron's corners does not change
+        // its map from the reference, only the rounding
         typedef std::vector<int> Corner;
         std::vector<std::array<Corner, 4>> tetCorners;
         for (label proc = 0; proc < nProcs; ++proc)
@@ -409,15 +412,11 @@ void Foam::rbfQuaternionMotionSolver::repairShapes(vectorField& disp)
                     std::sort(fc.begin(), fc.end());
                     for (label k = 0; k < nFp; ++k)
                     {
-                        int a = fp[k], b = fp[(k + 1) % nFp];
-                        if (a < b)
-                        {
-                            tetCorners.push_back({{{a}, {b}, fc, cc}});
-                        }
-                        else
-                        {
-                            tetCorners.push_back({{{b}, {a}, cc, fc}});
-                        }
+                        const int a = fp[k], b = fp[(k + 1) % nFp];
+                        tetCorners.push_back
+                        ({{
+                            {std::min(a, b)}, {std::max(a, b)}, fc, cc
+                        }});
                     }
                     i += nFp;
                 }

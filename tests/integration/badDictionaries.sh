@@ -133,6 +133,15 @@ badCase negativeWeightShape "weightShapeParameter" \
 badCase negativeEvaluationCache "evaluationCache \\(MiB\\) must be >= 0" \
     "evaluationCache|-add|-1"
 
+badCase shapeRepairQuality "shapeRepair keyword 'minQuality' must lie between 0 and 1" \
+    "shapeRepair|-add|{ minQuality 1.5; }"
+
+badCase shapeRepairKeyword "unknown keyword 'layer' in shapeRepair.*|Valid keywords.*maxCells" \
+    "shapeRepair|-add|{ layer 2; }"
+
+badCase shapeRepairNotDict "'shapeRepair' must be a dictionary" \
+    "shapeRepair|-add|on"
+
 badCase singularSystem "condition" \
     "kernel|-set|Gaussian" \
     "supportRadius|-remove" \

@@ -98,6 +98,12 @@ def settings(case):
                   ["method", "rigidMotionRbf", "kernel", "CTPSC0",
                    "supportRadius", "19"]))
     if case == "slatsAndFlaps":
+        # the tutorial's setting: the shape repair after the interpolation
+        s.append(("rmr-c2-2-sr", "new",
+                  "rigidMotionRbf, Wendland C2 Rs 2, shapeRepair (minQuality 0.2, layers 3)",
+                  ["method", "rigidMotionRbf", "kernel", "WendlandC2",
+                   "supportRadius", "2",
+                   "shapeRepair", "{ minQuality 0.2; layers 3; }"]))
         s.append(("rmr-c2-10-nt", "new",
                   "rigidMotionRbf, Wendland C2 Rs 10, rotationTaper 0 (no taper)",
                   ["method", "rigidMotionRbf", "kernel", "WendlandC2",
@@ -121,7 +127,7 @@ CASES = {
         angle_entry="omega constant %.17g;" % DEG, distance=0.05,
         thesis={"rbf-c2-10": "no inverted cell at 90°, mean f_ss 0.966 at 60°"}),
     "slatsAndFlaps": dict(
-        cap=160, angles=(20, 40), picture=("rbf-c2-10", "hyb-ga-10-g2", "rmr-c2-2"),
+        cap=160, angles=(20, 40), picture=("rbf-c2-10", "hyb-ga-10-g2", "rmr-c2-2", "rmr-c2-2-sr"),
         picture_angles=(20, 40), write=20, window=0.55, centre=(0.0, -0.05),
         angle_entry="angle polynomial ((1 1));", distance=0.05,
         thesis={"rbf": "plain RBF: mean f_ss 0.90 to 0.93 at the setting",
@@ -212,7 +218,7 @@ def set_coeffs(d, coeffs):
     dm = "constant/dynamicMeshDict"
     for k in ("method", "kernel", "supportRadius", "shapeParameter", "weight",
               "weightShapeParameter", "regularization", "hybridBlend",
-              "rotationTaper"):
+              "rotationTaper", "shapeRepair"):
         foam(d, dm, "rbfQuaternionCoeffs/" + k, remove=True)
     # Every setting with the same (raised) limit: the thesis's Rs 10 gives
     # a condition estimate of 2.8e12 on this mesh
