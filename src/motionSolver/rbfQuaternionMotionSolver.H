@@ -86,6 +86,33 @@ Description
     motion.  Every processor makes the same choice from the same data; the
     reduced system is small enough to be held by each.
 
+    Shape repair (optional, shapeRepair sub-dictionary): after the
+    interpolation, every cell is split into tetrahedra (one per face edge,
+    with the face and cell centres, the means of their points) and its
+    quality is the smallest mean ratio of their maps from the reference
+    mesh (1 for the reference shape, turned or scaled; 0 flat; negative
+    inverted).  The cells below minQuality, with layers rings of cells
+    around them, get their points moved by a minimisation of the
+    regularised inverse mean ratio (Escobar et al.'s simultaneous
+    untangling and smoothing; L-BFGS, at most maxIterations a pass, a
+    second pass when a tetrahedron is still inverted): the cells take back
+    their reference shapes and inverted ones are untangled.  Only the
+    points whose every cell is in the region move; the points of moving
+    and static patches keep their motion exactly, 2D columns move together
+    in the plane, points of symmetry patches slide in their planes.  The
+    region is gathered on the master and ordered by reference coordinates,
+    so the result does not depend on the decomposition.  Like the rest it
+    is computed from the interpolated motion of the current time, so a
+    restart repeats it exactly.  It is local and costs nothing where no
+    cell is below minQuality but the quality pass (on the order of an
+    evaluation); the step where a cell first falls below minQuality moves
+    that region's points by more than the boundary moved in the step.
+    It carries motions where every interpolation turns or squeezes a few
+    cells too fast (slatsAndFlaps: the pocket between the slat and the
+    main element's nose); it cannot help where the reference mesh itself
+    is marginal (a cell whose face pyramid is nearly flat before any
+    motion keeps that shape and so does not fall below minQuality).
+
     Near-coincident boundary points (closer than 1e-3 of the shortest
     boundary edge at either) are one centre, the moving patch's first.
 
@@ -120,6 +147,7 @@ Usage
         weight              Gaussian;
         weightShapeParameter 1;
         hybridBlend         gapAware;
+        shapeRepair         { minQuality 0.2; layers 3; }   // optional
     }
     \endverbatim
 
@@ -149,6 +177,16 @@ Usage
         correctionNeighbours | boundary points per correction stencil | label | no | 8
         rotationTaper | rigidMotionRbf: reach of the rotations' taper near another body that turns differently (0: none) | scalar | no | a quarter of the moving patches' extent
         checkMotion   | a step that gives an invalid mesh: warn, stop (FatalError, mesh not moved) or none | word | no | warn
+        shapeRepair   | repair the cells the interpolation left badly shaped (below) | dict | no | none
+    \endtable
+
+    shapeRepair's entries:
+    \table
+        Property      | Description                         | Type | Reqd | Deflt
+        minQuality    | cells below this quality (0 to 1) are repaired | scalar | no | 0.2
+        layers        | rings of cells around them repaired too | label | no | 3
+        maxIterations | most optimiser iterations a pass    | label  | no  | 200
+        maxCells      | a larger region is not repaired (a warning) | label | no | 100000
     \endtable
 
     Patches: movingPatches (its keys or its list) and staticPatches take

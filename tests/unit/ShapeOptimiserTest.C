@@ -114,18 +114,21 @@ PointArray rigidlyMoved(const PointArray& x, const Eigen::Matrix3d& R, const Vec
 } // End anonymous namespace
 
 
-TEST(ShapeOptimiser, QualityIsOneForRotatedScaledShapesNegativeInverted)
+TEST(ShapeOptimiser, QualityIsOneForRotationsLowerForScaledStretchedInverted)
 {
     const Eigen::Matrix3d R =
         Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
-    EXPECT_NEAR(ShapeOptimiser::quality(2.5*R), 1, 1e-14);
+    EXPECT_NEAR(ShapeOptimiser::quality(R), 1, 1e-14);
+    // Scaled by 2.5: the shape's, times the size 1/2.5^3
+    EXPECT_NEAR(ShapeOptimiser::quality(2.5*R), 1/15.625, 1e-14);
+    EXPECT_NEAR(ShapeOptimiser::quality(0.5*R), 0.125, 1e-14);
     Eigen::Matrix3d flip = Eigen::Matrix3d::Identity();
     flip(2, 2) = -1;
     EXPECT_NEAR(ShapeOptimiser::quality(flip), -1, 1e-14);
-    // Stretched by 2 along one axis: 3 * 2^(2/3) / 6
+    // Stretched by 2 along one axis: the shape 3 * 2^(2/3) / 6, the size 1/2
     Eigen::Matrix3d stretch = Eigen::Matrix3d::Identity();
     stretch(0, 0) = 2;
-    EXPECT_NEAR(ShapeOptimiser::quality(stretch), 0.5*std::cbrt(4.0), 1e-14);
+    EXPECT_NEAR(ShapeOptimiser::quality(stretch), 0.25*std::cbrt(4.0), 1e-14);
 }
 
 
@@ -285,14 +288,28 @@ TEST(ShapeOptimiser, ProjectionsAndSharedVariables)
     EXPECT_GT(dp.norm(), 1e-3);
     EXPECT_LT((dp - dq).norm(), 1e-15);
     EXPECT_GT(r.minQualityAfter, r.minQualityBefore);
+
+    // The result is the constrained optimum: the gradient projected on
+    // each variable's directions (summed over the nodes that share it)
+    // has vanished against the start's
+    const auto projected = [&](const PointArray& y)
+    {
+        PointArray g;
+        opt.objective(y, 1e-3, &g);
+        const Vec3 ga = plane*g.row(a).transpose();
+        const Vec3 gpq = (g.row(p) + g.row(q)).transpose();
+        return std::max(ga.norm(), gpq.norm());
+    };
+    EXPECT_LT(projected(x), 1e-4*projected(start));
 }
 
 
 TEST(ShapeOptimiser, FlatReferenceTetrahedraAreLeftOut)
 {
-    // A vertex list whose fourth corner is on the plane of the other three
+    // A vertex list whose fourth corner is 1e-14 off the plane of the
+    // other three (flat to the tolerance, not exactly)
     const PointArray ref = (PointArray(5, 3) <<
-        0, 0, 0,  1, 0, 0,  0, 1, 0,  1, 1, 0,  0, 0, 1).finished();
+        0, 0, 0,  1, 0, 0,  0, 1, 0,  1, 1, 1e-14,  0, 0, 1).finished();
     const std::vector<std::vector<int>> verts{{0}, {1}, {2}, {3}, {4}};
     const ShapeOptimiser opt(ref, verts, {{0, 1, 2, 3}, {0, 1, 2, 4}});
     EXPECT_EQ(opt.nTets(), 1);

@@ -133,7 +133,8 @@ double rbfq::ShapeOptimiser::quality(const Eigen::Matrix3d& S)
     }
     const double sigma = S.determinant();
     const double c = std::cbrt(sigma);
-    return 3*c*std::abs(c)/fro;
+    const double shape = 3*c*std::abs(c)/fro;
+    return sigma > 0 ? shape*std::min(sigma, 1/sigma) : shape;
 }
 
 

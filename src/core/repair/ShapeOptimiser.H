@@ -45,9 +45,14 @@ Description
     in the order of the given lists, so equal input gives bitwise equal
     output.
 
-    The quality reported is the mean ratio 3 sign(sigma) |sigma|^(2/3) /
-    |S|_F^2: 1 for the reference shape (rotated or scaled), 0 for a flat
-    tetrahedron, negative for an inverted one.  Tetrahedra that are flat in
+    The quality reported is the size-shape ratio q = 3 sign(sigma)
+    |sigma|^(2/3) / |S|_F^2 times min(sigma, 1/sigma) (for sigma > 0): the
+    mean ratio (the shape against the reference's, whatever the size)
+    times the relative size, as Knupp's f_ss combines them; 1 for the
+    reference shape and size (rotated), 0 for a flat tetrahedron, negative
+    for an inverted one.  The objective itself carries no size term: on a
+    one-cell-thick 2D mesh the fixed thickness makes it penalise in-plane
+    scaling too, in 3D it restores shapes only.  Tetrahedra that are flat in
     the reference (|det E0| below 1e-12 of the cube of their longest edge)
     have no reference shape and are left out.
 
@@ -147,7 +152,7 @@ public:
     //- The tetrahedra kept (those not flat in the reference)
     int nTets() const { return static_cast<int>(tets_.size()); }
 
-    //- Mean ratio of a shape map S (see Description)
+    //- Size-shape ratio of a shape map S (see Description)
     static double quality(const Eigen::Matrix3d& S);
 
     //- The smallest quality of the tetrahedra at these node positions
