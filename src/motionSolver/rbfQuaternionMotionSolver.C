@@ -319,9 +319,12 @@ void Foam::rbfQuaternionMotionSolver::solve()
 
     // Cells the interpolation left badly shaped take back their reference
     // shapes (rbfQuaternionMotionSolverRepair.C)
+    scalar repairTime = -1;
     if (shapeRepair_.active)
     {
+        const clockTime repairTimer;
         repairShapes(disp);
+        repairTime = repairTimer.elapsedTime();
     }
 
     // The moved mesh must be valid: never move it silently into inverted
@@ -358,8 +361,12 @@ void Foam::rbfQuaternionMotionSolver::solve()
         << " s, blend " << sig(timings.blend).c_str()
         << " s, total " << sig(timer.elapsedTime()).c_str() << " s"
         << (
-               checkTime >= 0
-             ? " (check " + sig(checkTime) + " s)"
+               checkTime >= 0 || repairTime >= 0
+             ? " ("
+             + (repairTime >= 0 ? "shape repair " + sig(repairTime) + " s" : "")
+             + (checkTime >= 0 && repairTime >= 0 ? ", " : "")
+             + (checkTime >= 0 ? "check " + sig(checkTime) + " s" : "")
+             + ")"
              : std::string()
            ).c_str()
         << ", max boundary displacement "

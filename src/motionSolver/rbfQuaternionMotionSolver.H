@@ -89,14 +89,18 @@ Description
     Shape repair (optional, shapeRepair sub-dictionary): after the
     interpolation, every cell is split into tetrahedra (one per face edge,
     with the face and cell centres, the means of their points) and its
-    quality is the smallest mean ratio of their maps from the reference
-    mesh (1 for the reference shape, turned or scaled; 0 flat; negative
+    quality is the smallest size-shape ratio of their maps from the
+    reference mesh (the mean ratio times min(v, 1/v), v the volume ratio,
+    as Knupp's f_ss: 1 for the reference cell, turned; 0 flat; negative
     inverted).  The cells below minQuality, with layers rings of cells
     around them, get their points moved by a minimisation of the
-    regularised inverse mean ratio (Escobar et al.'s simultaneous
-    untangling and smoothing; L-BFGS, at most maxIterations a pass, a
-    second pass when a tetrahedron is still inverted): the cells take back
-    their reference shapes and inverted ones are untangled.  Only the
+    tetrahedra's regularised inverse mean ratio times a size term, squared
+    (rbfq::ShapeOptimiser, after Escobar et al.'s simultaneous untangling
+    and smoothing; L-BFGS, at most maxIterations iterations, restarted
+    when it stalls): the cells take back their reference shapes and sizes
+    as far as the region's fixed border lets them, and inverted ones are
+    untangled.  A result that leaves the worst tetrahedron worse than the
+    interpolation did is not applied (logged).  Only the
     points whose every cell is in the region move; the points of moving
     and static patches keep their motion exactly, 2D columns move together
     in the plane, points of symmetry patches slide in their planes.  The
@@ -185,7 +189,7 @@ Usage
         Property      | Description                         | Type | Reqd | Deflt
         minQuality    | cells below this quality (0 to 1) are repaired | scalar | no | 0.2
         layers        | rings of cells around them repaired too | label | no | 3
-        maxIterations | most optimiser iterations a pass    | label  | no  | 200
+        maxIterations | most optimiser iterations a step    | label  | no  | 200
         maxCells      | a larger region is not repaired (a warning) | label | no | 100000
     \endtable
 
@@ -236,11 +240,18 @@ Usage
     moves.
 
     Log: one line at set-up (centres, set-up time), one per step (the step
-    is the time index, which goes on across a restart), the time of the
-    motion check among the total's:
+    is the time index, which goes on across a restart), the times of the
+    shape repair (with shapeRepair: its quality pass, and the repair where
+    it acts, which also logs a line of its own) and of the motion check
+    among the total's:
     \verbatim
     rbfQuaternion: step 12 time 12: solve 0.0021 s, evaluate 0.035 s, ...
         ..., total 0.041 s (check 0.0032 s), max boundary displacement ...
+    rbfQuaternion: shape repair at time 40: 65 cells below minQuality 0.2,
+        region 356 cells, 278 points free, worst quality 0.0299 -> 0.147,
+        200 iterations, 0.249 s
+    rbfQuaternion: step 40 time 40: ..., total 0.257 s (shape repair
+        0.25 s, check 0.0021 s), ...
     \endverbatim
 
 SourceFiles

@@ -129,8 +129,9 @@ void Foam::rbfQuaternionMotionSolver::readShapeRepair()
         refuse
         (
             "minQuality",
-            "must lie between 0 and 1 (the mean ratio of a cell's"
-            " tetrahedra against their reference shape, 1 for that shape)"
+            "must lie between 0 and 1 (the size-shape ratio of a cell's"
+            " tetrahedra against the reference mesh, 1 for the reference"
+            " cell)"
         );
     }
     if (s.layers < 0)

@@ -6,16 +6,16 @@ License
 
 Description
     The shape repair (shapeRepair { minQuality ..; }): after the
-    interpolation, the cells whose shape against the reference mesh falls
-    below minQuality, with layers rings of cells around them, get their
-    points moved by rbfq::ShapeOptimiser so that the cells take back their
-    reference shapes, untangling inverted ones.
+    interpolation, the cells whose shape and size against the reference
+    mesh fall below minQuality, with layers rings of cells around them, get
+    their points moved by rbfq::ShapeOptimiser so that the cells take back
+    their reference shapes and sizes, untangling inverted ones.
 
     Every cell is split into tetrahedra, one per face edge with the face
     centre and the cell centre (the means of their points) as corners; a
-    cell's quality is the smallest mean ratio of its tetrahedra's maps from
-    the reference (1 for the reference shape, turned or scaled; negative
-    when inverted).  The points that move are the solver's free points
+    cell's quality is the smallest size-shape ratio of its tetrahedra's
+    maps from the reference (rbfq::ShapeOptimiser::quality: 1 for the
+    reference cell, turned; negative when inverted).  The points that move are the solver's free points
     whose every cell is in the repaired region: the points of moving and
     static patches keep their motion exactly, the cells outside the region
     keep their shape bit for bit.  In 2D the front and back points of a
@@ -75,6 +75,7 @@ Foam::scalarField Foam::rbfQuaternionMotionSolver::cellShapeQualities
     scalarField q(mesh().nCells(), GREAT);
     forAll(cells, celli)
     {
+        scalar q3Cell = GREAT;
         const labelList& cp = cellPts[celli];
         vector cc0(Zero), cc1(Zero);
         for (const label p : cp)
@@ -107,22 +108,30 @@ Foam::scalarField Foam::rbfQuaternionMotionSolver::cellShapeQualities
                 E1.col(0) = rbfqConvert::toVec3(newPoints[b] - newPoints[a]);
                 E1.col(1) = rbfqConvert::toVec3(fc1 - newPoints[a]);
                 E1.col(2) = rbfqConvert::toVec3(cc1 - newPoints[a]);
-                const scalar longest = max
+                const scalar longest2 = max
                 (
-                    E0.col(0).norm(), max(E0.col(1).norm(), E0.col(2).norm())
+                    E0.col(0).squaredNorm(),
+                    max(E0.col(1).squaredNorm(), E0.col(2).squaredNorm())
                 );
-                const scalar det = E0.determinant();
-                if (!(mag(det) > 1e-12*longest*longest*longest))
+                const scalar det0 = E0.determinant();
+                if (!(det0*det0 > 1e-24*longest2*longest2*longest2))
                 {
                     continue;
                 }
-                q[celli] = min
-                (
-                    q[celli],
-                    rbfq::ShapeOptimiser::quality(E1*E0.inverse())
-                );
+                // The cube of ShapeOptimiser::quality, without its cube
+                // root (one per cell, below): the same order
+                const Eigen::Matrix3d S = E1*E0.inverse();
+                const scalar sigma = E1.determinant()/det0;
+                const scalar fro = S.squaredNorm();
+                const scalar size = sigma > 0 ? min(sigma, 1/sigma) : 1;
+                const scalar q3 =
+                    fro > 0
+                  ? 27*sign(sigma)*sigma*sigma*size*size*size/(fro*fro*fro)
+                  : 0;
+                q3Cell = min(q3Cell, q3);
             }
         }
+        q[celli] = q3Cell < GREAT ? std::cbrt(q3Cell) : GREAT;
     }
     return q;
 }
@@ -485,7 +494,7 @@ void Foam::rbfQuaternionMotionSolver::repairShapes(vectorField& disp)
     forAll(nodePoints, n)
     {
         const label p = nodePoints[n];
-        if (!blocked[p])
+        if (!blocked[p] && mine[n] != newPoints[p])
         {
             disp[p] = mine[n] - ref[p];
             if (emptyDir_ >= 0)
@@ -498,9 +507,10 @@ void Foam::rbfQuaternionMotionSolver::repairShapes(vectorField& disp)
     Info<< "rbfQuaternion: shape repair at time " << mesh().time().timeName()
         << ": " << nBad << " cells below minQuality "
         << shapeRepair_.minQuality << ", region " << nRegion << " cells, "
-        << nMoving << " points moved, worst quality "
+        << nMoving << " points free, worst quality "
         << sig(outcome.minQualityBefore).c_str() << " -> "
-        << sig(outcome.minQualityAfter).c_str() << ", "
+        << sig(outcome.minQualityAfter).c_str()
+        << (outcome.applied ? "" : " (not better: not applied)") << ", "
         << outcome.iterations << " iterations, "
         << sig(timer.elapsedTime()).c_str() << " s" << endl;
 }

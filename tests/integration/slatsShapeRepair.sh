@@ -80,7 +80,7 @@ fi
 grep -q "^Mesh OK\." "$repaired/log.checkMesh" \
     && pass "with shapeRepair: checkMesh at $T: Mesh OK." \
     || fail "with shapeRepair: checkMesh at $T not OK"
-grep -q "shape repair at time $T: .* points moved" "$repaired/log.moveDynamicMesh" \
+grep "shape repair at time $T: .* points free" "$repaired/log.moveDynamicMesh" | grep -vq "not applied" \
     && pass "log: $(grep -o "shape repair at time $T: [^,]*, region [^,]*" "$repaired/log.moveDynamicMesh")" \
     || fail "log: no shape repair reported at $T"
 
@@ -114,7 +114,7 @@ moved = [i for i in range(len(a)) if a[i] != b[i]]
 print('  %d points, %d on the walls: largest wall difference %.1e; %d points'
       ' moved by the repair (%.1f %%)'
       % (len(a), len(walls), wallDiff, len(moved), 100.0*len(moved)/len(a)))
-ok &= len(walls) > 200 and wallDiff == 0 and 0 < len(moved) < 0.2*len(a)
+ok &= len(walls) > 200 and wallDiff == 0 and 0 < len(moved) < 0.35*len(a)
 
 # Inverted triangles in the front plane of the unrepaired mesh, none in
 # the repaired one (signed areas against the reference's orientation)

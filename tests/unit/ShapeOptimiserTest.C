@@ -187,7 +187,7 @@ TEST(ShapeOptimiser, DisplacedNodeReturnsToTheReference)
     x.row(centre) += Vec3(0.3, -0.2, 0.25).transpose();
     const ShapeOptimiser::Result r = opt.optimise(x, variable, projection, {});
     EXPECT_LT((x.row(centre) - b.points.row(centre)).norm(), 1e-5);
-    EXPECT_NEAR(r.minQualityAfter, 1, 1e-8);
+    EXPECT_NEAR(r.minQualityAfter, 1, 1e-6);   // delta biases the optimum
     EXPECT_GT(r.iterations, 0);
     // Only the free node moved
     for (int p = 0; p < x.rows(); ++p)
@@ -226,6 +226,7 @@ TEST(ShapeOptimiser, UntanglesInvertedCells)
     const ShapeOptimiser::Result r = opt.optimise(x, variable, projection, s);
     EXPECT_LT(r.minQualityBefore, 0);
     EXPECT_GT(r.minQualityAfter, 0.99);
+    EXPECT_TRUE(r.applied);
     EXPECT_NEAR(opt.minQuality(x), r.minQualityAfter, 1e-15);
     for (int p = 0; p < x.rows(); ++p)
     {
@@ -301,6 +302,43 @@ TEST(ShapeOptimiser, ProjectionsAndSharedVariables)
         return std::max(ga.norm(), gpq.norm());
     };
     EXPECT_LT(projected(x), 1e-4*projected(start));
+}
+
+
+TEST(ShapeOptimiser, AResultWithAWorseWorstTetrahedronIsNotApplied)
+{
+    // One free node (0) in 100 copies of a tetrahedron that wants it at A
+    // and in one flatter one (three times as sensitive) whose fixed corners
+    // have moved so that it wants the node at B, where the node starts.
+    // The sum pulls the node towards A, where the flatter tetrahedron is
+    // worse than the many were at B: the result is not applied
+    const PointArray ref = (PointArray(7, 3) <<
+        0, 0, 1,
+        0, 0, 0,  1, 0, 0,  0, 1, 0,
+        -1, -1, 0.7,  1, -1, 0.7,  0, 1, 0.7).finished();
+    const Vec3 shift(0.3, 0, 0);
+    PointArray x(ref);
+    for (int n : {0, 4, 5, 6})
+    {
+        x.row(n) += shift.transpose();
+    }
+    std::vector<std::vector<int>> verts;
+    for (int n = 0; n < 7; ++n)
+    {
+        verts.push_back({n});
+    }
+    std::vector<ShapeOptimiser::Tet> tets(100, ShapeOptimiser::Tet{{0, 1, 2, 3}});
+    tets.push_back({{0, 4, 5, 6}});
+    const ShapeOptimiser opt(ref, verts, tets);
+    std::vector<int> variable(7, -1);
+    variable[0] = 0;
+    const PointArray start(x);
+    const ShapeOptimiser::Result r =
+        opt.optimise(x, variable, {Eigen::Matrix3d::Identity()}, {});
+    EXPECT_GT(r.iterations, 0);
+    EXPECT_LT(r.minQualityAfter, r.minQualityBefore);
+    EXPECT_FALSE(r.applied);
+    EXPECT_EQ((x - start).norm(), 0);
 }
 
 

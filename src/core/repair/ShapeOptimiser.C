@@ -173,15 +173,24 @@ double rbfq::ShapeOptimiser::objective
         const double r = std::sqrt(sigma*sigma + 4*delta*delta);
         const double h = 0.5*(sigma + r);
         const double c = std::cbrt(h);
-        const double eta = fro/(3*c*c);
-        sum += eta;
+        const double shape = fro/(3*c*c);
+        const double size = 0.5*(sigma + 1/h);
+        const double eta = shape*size;
+        sum += eta*eta;
 
         if (grad)
         {
-            // d eta/dS = 2 S/(3 h^(2/3)) - (2/3) (eta/h) (dh/dsigma) cof S,
-            // dh/dsigma = h/r
-            const Eigen::Matrix3d dS =
-                (2.0/(3*c*c))*S - (2.0/3.0)*(eta/r)*cofactor(S);
+            // d(eta^2)/dS = 2 eta (size d shape/dS + shape d size/dS),
+            // d shape/dS = 2 S/(3 h^(2/3)) - (2/3) (shape/h) (dh/dsigma) cof S,
+            // d size/dS = (1 - (dh/dsigma)/h^2)/2 cof S, dh/dsigma = h/r
+            const Eigen::Matrix3d dS = 2*eta*
+            (
+                size*(2.0/(3*c*c))*S
+              + (
+                    -size*(2.0/3.0)*(shape/r)
+                  + shape*0.5*(1 - 1/(h*r))
+                )*cofactor(S)
+            );
             const Eigen::Matrix3d dE = dS*referenceInverse_[t].transpose();
             const Tet& tet = tets_[t];
             for (int i = 0; i < 3; ++i)
@@ -214,9 +223,12 @@ int rbfq::ShapeOptimiser::minimise
     const std::vector<int>& variableOfNode,
     const std::vector<Eigen::Matrix3d>& projection,
     const double delta,
-    const Settings& settings
+    const Settings& settings,
+    const int maxIterations,
+    bool& converged
 ) const
 {
+    converged = false;
     const int nVar = static_cast<int>(projection.size());
     const int nNodes = static_cast<int>(nodes.rows());
     const PointArray start(nodes);
@@ -258,16 +270,18 @@ int rbfq::ShapeOptimiser::minimise
     // moved rigidly) or nothing to move
     if (!(g0*length_ > 1e-10) || !std::isfinite(f))
     {
+        converged = true;
         return 0;
     }
 
     std::deque<Eigen::VectorXd> S, Y;
     std::deque<double> rho;
     int it = 0;
-    for (; it < settings.maxIterations; ++it)
+    for (; it < maxIterations; ++it)
     {
         if (g.lpNorm<Eigen::Infinity>() <= settings.gradientTolerance*g0)
         {
+            converged = true;
             break;
         }
 
@@ -364,10 +378,11 @@ rbfq::ShapeOptimiser::Result rbfq::ShapeOptimiser::optimise
 
     Result result;
     result.minQualityBefore = minQuality(nodes);
+    const PointArray start(nodes);
 
     // delta from the smallest volume ratio: small for valid tetrahedra,
     // growing with the worst inverted one
-    const auto deltaFor = [&](const PointArray& x)
+    const auto smallestVolumeRatio = [&](const PointArray& x)
     {
         const PointArray verts = vertexPositions(x);
         double sigmaMin = std::numeric_limits<double>::max();
@@ -375,20 +390,48 @@ rbfq::ShapeOptimiser::Result rbfq::ShapeOptimiser::optimise
         {
             sigmaMin = std::min(sigmaMin, shapeMap(verts, t).determinant());
         }
+        return sigmaMin;
+    };
+    const auto deltaFor = [](const double sigmaMin)
+    {
         return sigmaMin > 1e-3
             ? 1e-3
             : std::sqrt(1e-6 + 0.04*sigmaMin*sigmaMin);
     };
 
-    for (int pass = 0; pass < 2; ++pass)
+    // Passes until converged or out of iterations.  A pass that started
+    // with inverted tetrahedra is followed by another, with delta from its
+    // result: its large delta (and the large gradient of the inverted
+    // tetrahedra it converged against) end it once they are untangled.  A
+    // pass that stalls (a line search without decrease) is restarted too,
+    // with a fresh L-BFGS memory
+    for (int pass = 0; pass < 8; ++pass)
     {
-        result.iterations +=
-            minimise(nodes, variableOfNode, projection, deltaFor(nodes), settings);
-        result.minQualityAfter = minQuality(nodes);
-        if (result.minQualityAfter > 0)
+        const double sigmaMin = smallestVolumeRatio(nodes);
+        bool converged = false;
+        const int it = minimise
+        (
+            nodes, variableOfNode, projection, deltaFor(sigmaMin), settings,
+            settings.maxIterations - result.iterations, converged
+        );
+        result.iterations += it;
+        if
+        (
+            (converged && sigmaMin > 0) || it == 0
+         || result.iterations >= settings.maxIterations
+        )
         {
             break;
         }
+    }
+    result.minQualityAfter = minQuality(nodes);
+
+    // The sum can buy a better average with a worse worst tetrahedron:
+    // never leave the worst one worse than it started
+    result.applied = result.minQualityAfter >= result.minQualityBefore;
+    if (!result.applied)
+    {
+        nodes = start;
     }
     return result;
 }

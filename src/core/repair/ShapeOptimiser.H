@@ -23,21 +23,27 @@ Description
     reference shape to the current one, sigma = det S its volume ratio.
     Each tetrahedron contributes
 
-        eta = |S|_F^2 / (3 h(sigma)^(2/3)),
-        h(sigma) = (sigma + sqrt(sigma^2 + 4 delta^2)) / 2,
+        eta = |S|_F^2 / (3 h^(2/3))  *  (sigma + 1/h) / 2,
+        h = h(sigma) = (sigma + sqrt(sigma^2 + 4 delta^2)) / 2:
 
-    the inverse mean ratio of S with the regularised volume h of Escobar et
-    al. (simultaneous untangling and smoothing, 2003): eta is 1 exactly
-    when S is a rotation times a scale and grows as the tetrahedron departs
-    from its reference shape; h stays positive for inverted tetrahedra
-    (sigma <= 0), so the sum is smooth and finite across the fold and its
-    minimum pulls them back.  delta is small (1e-3 of the reference volume
-    ratio) unless tetrahedra start inverted, when it grows with the worst
-    sigma; the optimisation is repeated once with delta from the result
-    when one stays inverted.
+    the inverse mean ratio of S (its shape against the reference's) times
+    a size term, both with the regularised volume h of Escobar et al.
+    (simultaneous untangling and smoothing, 2003).  eta is 1 (to delta)
+    exactly when S is a rotation, the tetrahedron's reference shape and
+    size, and grows as it departs from either; h stays positive for
+    inverted tetrahedra (sigma <= 0), so the sum is smooth and finite
+    across the fold, and its minimum (1/h large there) pulls them back.
+    delta is small (1e-3 of the reference volume ratio) unless tetrahedra
+    start inverted, when it grows with the worst sigma; a pass that stalls
+    before it converges (a line search without decrease, typically while
+    delta is large) is restarted with delta from its result, within the
+    same budget of iterations.
 
-    The sum is minimised over the free nodes by limited-memory BFGS with a
-    backtracking (Armijo) line search.  A node's position is its start plus
+    The sum of eta^2 (the square weighs the worst tetrahedra more than a
+    plain sum) is minimised over the free nodes by limited-memory BFGS
+    with a backtracking (Armijo) line search.  A result whose smallest
+    quality is below the start's is not kept: the repair never leaves the
+    worst tetrahedron worse than it found it.  A node's position is its start plus
     P z, with z the unknown of its variable and P the variable's projection
     (identity, a plane, a line): nodes that share a variable move together
     (the front and back points of a 2D column), a node on a symmetry plane
@@ -50,9 +56,7 @@ Description
     mean ratio (the shape against the reference's, whatever the size)
     times the relative size, as Knupp's f_ss combines them; 1 for the
     reference shape and size (rotated), 0 for a flat tetrahedron, negative
-    for an inverted one.  The objective itself carries no size term: on a
-    one-cell-thick 2D mesh the fixed thickness makes it penalise in-plane
-    scaling too, in 3D it restores shapes only.  Tetrahedra that are flat in
+    for an inverted one.  Tetrahedra that are flat in
     the reference (|det E0| below 1e-12 of the cube of their longest edge)
     have no reference shape and are left out.
 
@@ -83,7 +87,7 @@ public:
 
     struct Settings
     {
-        //- Most L-BFGS iterations of a pass
+        //- Most L-BFGS iterations, all passes together
         int maxIterations = 200;
 
         //- Stop when the largest gradient component has fallen by this
@@ -100,9 +104,14 @@ public:
         //- Iterations of all passes
         int iterations = 0;
 
-        //- The smallest tetrahedron quality before and after
+        //- The smallest tetrahedron quality before and after the
+        //  minimisation
         double minQualityBefore = 0;
         double minQualityAfter = 0;
+
+        //- Was the result kept?  Not when its smallest quality is below
+        //  the start's (the nodes are then left as they were)
+        bool applied = false;
     };
 
 
@@ -127,14 +136,17 @@ private:
     //- The map from the reference shape of tetrahedron t
     Eigen::Matrix3d shapeMap(const PointArray& verts, const int t) const;
 
-    //- One L-BFGS pass; returns the iterations
+    //- One L-BFGS pass of at most maxIterations; returns the iterations,
+    //  converged: stopped by the gradient tolerance
     int minimise
     (
         PointArray& nodes,
         const std::vector<int>& variableOfNode,
         const std::vector<Eigen::Matrix3d>& projection,
         const double delta,
-        const Settings& settings
+        const Settings& settings,
+        const int maxIterations,
+        bool& converged
     ) const;
 
 
@@ -158,7 +170,7 @@ public:
     //- The smallest quality of the tetrahedra at these node positions
     double minQuality(const PointArray& nodes) const;
 
-    //- Sum of eta over the tetrahedra at these node positions; with grad,
+    //- Sum of eta^2 over the tetrahedra at these node positions; with grad,
     //  its gradient with respect to every node
     double objective
     (
