@@ -11,7 +11,9 @@
 #     point of the walls (slat, main, flap1, flap2, outer) is the same to
 #     the bit, some points differ but not most of them (the repair is
 #     local), and the run without it has inverted triangles at 55;
-#   - 2 processors give the serial points at 55 bitwise.
+#   - 2 processors give the serial points at 55 bitwise, and so does a
+#     run restarted from step 50 (the repair is computed from the current
+#     time's interpolated motion: nothing carried between steps).
 #------------------------------------------------------------------------------
 # shellcheck disable=SC1091
 . "$(dirname "$0")/testFunctions"
@@ -59,6 +61,7 @@ none="$(variant noRepair stop no)" || { fail "noRepair set-up"; finish; }
 repaired="$(variant repair stop yes)" || { fail "repair set-up"; finish; }
 unrepaired="$(variant unrepaired warn no)" || { fail "unrepaired set-up"; finish; }
 parallel="$(variant repairParallel stop yes)" || { fail "repairParallel set-up"; finish; }
+restart="$(variant repairRestart stop yes)" || { fail "repairRestart set-up"; finish; }
 
 (cd "$none" && moveDynamicMesh > log.moveDynamicMesh 2>&1)
 if grep -q "at time 47 the motion gives an invalid mesh" "$none/log.moveDynamicMesh" \
@@ -85,6 +88,22 @@ grep "shape repair at time $T: .* points free" "$repaired/log.moveDynamicMesh" |
     || fail "log: no shape repair reported at $T"
 
 (cd "$unrepaired" && moveDynamicMesh > log.moveDynamicMesh 2>&1)
+
+# A restart from step 50, where the repair acts, to 55
+if (cd "$restart" &&
+    foamDictionary system/controlDict -entry endTime -set 50 > /dev/null &&
+    foamDictionary system/controlDict -entry writeInterval -set 50 > /dev/null &&
+    moveDynamicMesh > log.moveDynamicMesh 2>&1 &&
+    foamDictionary system/controlDict -entry endTime -set "$T" > /dev/null &&
+    foamDictionary system/controlDict -entry writeInterval -set "$T" > /dev/null &&
+    foamDictionary system/controlDict -entry startFrom -set latestTime > /dev/null &&
+    moveDynamicMesh > log.restart 2>&1) && [ -d "$restart/$T" ] &&
+    grep -q "shape repair at time 50:" "$restart/log.moveDynamicMesh"
+then
+    pass "with shapeRepair: 0 -> 50 (repaired there), restarted 50 -> $T"
+else
+    fail "with shapeRepair: the restart (see $restart)"
+fi
 if moveParallel "$parallel" log.moveDynamicMesh &&
     (cd "$parallel" && reconstructPar -time "$T" > log.reconstructPar 2>&1)
 then
@@ -94,13 +113,13 @@ else
 fi
 
 PYTHONPATH="$RBFQ_TOP/tests/integration" /usr/bin/python3 - \
-    "$repaired" "$unrepaired" "$parallel" "$T" <<'PYEOF' \
-    && pass "walls bitwise, the repair local, the unrepaired mesh inverted, 2 processors bitwise" \
+    "$repaired" "$unrepaired" "$parallel" "$T" "$restart" <<'PYEOF' \
+    && pass "walls bitwise, the repair local, the unrepaired mesh inverted, 2 processors and the restart bitwise" \
     || fail "point comparisons"
 import re
 import sys
 from foamPoints import read_points, patch_points
-rep, unrep, par, t = sys.argv[1:5]
+rep, unrep, par, t, rst = sys.argv[1:6]
 x0 = read_points(rep + '/constant/polyMesh/points')
 a = read_points('%s/%s/polyMesh/points' % (rep, t))
 b = read_points('%s/%s/polyMesh/points' % (unrep, t))
@@ -137,6 +156,10 @@ ok &= len(tris) > 2000 and badA == 0 and badB > 0
 parDiff = max(max(abs(u - v) for u, v in zip(a[i], p[i])) for i in range(len(a)))
 print('  serial vs 2 processors: largest difference %.1e' % parDiff)
 ok &= parDiff == 0
+r = read_points('%s/%s/polyMesh/points' % (rst, t))
+rstDiff = max(max(abs(u - v) for u, v in zip(a[i], r[i])) for i in range(len(a)))
+print('  uninterrupted vs restarted from 50: largest difference %.1e' % rstDiff)
+ok &= len(r) == len(a) and rstDiff == 0
 sys.exit(0 if ok else 1)
 PYEOF
 
