@@ -9,9 +9,9 @@ Class
 
 Description
     Moves free nodes of a piece of mesh so that its tetrahedra take back the
-    shape they had in the reference mesh, untangling inverted ones on the
-    way: the repair that follows the interpolation where it left cells badly
-    shaped (rbfQuaternionMotionSolver's shapeRepair).
+    shape and size they had in the reference mesh, untangling inverted ones
+    on the way: the repair that follows the interpolation where it left
+    cells badly shaped (rbfQuaternionMotionSolver's shapeRepair).
 
     The piece is given as tetrahedra whose corners are vertices, each vertex
     the mean of a list of nodes (a mesh point, a face centre, a cell
@@ -34,16 +34,18 @@ Description
     inverted tetrahedra (sigma <= 0), so the sum is smooth and finite
     across the fold, and its minimum (1/h large there) pulls them back.
     delta is small (1e-3 of the reference volume ratio) unless tetrahedra
-    start inverted, when it grows with the worst sigma; a pass that stalls
-    before it converges (a line search without decrease, typically while
-    delta is large) is restarted with delta from its result, within the
-    same budget of iterations.
+    are inverted, when it grows with the worst sigma.
 
     The sum of eta^2 (the square weighs the worst tetrahedra more than a
     plain sum) is minimised over the free nodes by limited-memory BFGS
-    with a backtracking (Armijo) line search.  A result whose smallest
-    quality is below the start's is not kept: the repair never leaves the
-    worst tetrahedron worse than it found it.  A node's position is its start plus
+    with a backtracking (Armijo) line search, in passes that share one
+    budget of iterations: a pass that began with inverted tetrahedra (its
+    large delta, and their large gradient it converged against, end it
+    once they are untangled) or that stalled (a line search without
+    decrease) is followed by another, with delta from its result and a
+    fresh memory.  A result whose smallest quality is below the start's is
+    not kept: the repair never leaves the worst tetrahedron worse than it
+    found it.  A node's position is its start plus
     P z, with z the unknown of its variable and P the variable's projection
     (identity, a plane, a line): nodes that share a variable move together
     (the front and back points of a 2D column), a node on a symmetry plane
