@@ -108,27 +108,16 @@ Foam::scalarField Foam::rbfQuaternionMotionSolver::cellShapeQualities
                 E1.col(0) = rbfqConvert::toVec3(newPoints[b] - newPoints[a]);
                 E1.col(1) = rbfqConvert::toVec3(fc1 - newPoints[a]);
                 E1.col(2) = rbfqConvert::toVec3(cc1 - newPoints[a]);
-                const scalar longest2 = max
-                (
-                    E0.col(0).squaredNorm(),
-                    max(E0.col(1).squaredNorm(), E0.col(2).squaredNorm())
-                );
-                const scalar det0 = E0.determinant();
-                if (!(det0*det0 > 1e-24*longest2*longest2*longest2))
+                if (rbfq::ShapeOptimiser::flat(E0))
                 {
                     continue;
                 }
-                // The cube of ShapeOptimiser::quality, without its cube
-                // root (one per cell, below): the same order
-                const Eigen::Matrix3d S = E1*E0.inverse();
-                const scalar sigma = E1.determinant()/det0;
-                const scalar fro = S.squaredNorm();
-                const scalar size = sigma > 0 ? min(sigma, 1/sigma) : 1;
-                const scalar q3 =
-                    fro > 0
-                  ? 27*sign(sigma)*sigma*sigma*size*size*size/(fro*fro*fro)
-                  : 0;
-                q3Cell = min(q3Cell, q3);
+                // The cube of the quality: its root once per cell, below
+                q3Cell = min
+                (
+                    q3Cell,
+                    rbfq::ShapeOptimiser::qualityCubed(E1*E0.inverse())
+                );
             }
         }
         q[celli] = q3Cell < GREAT ? std::cbrt(q3Cell) : GREAT;

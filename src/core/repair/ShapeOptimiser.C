@@ -67,20 +67,17 @@ rbfq::ShapeOptimiser::ShapeOptimiser
             }
         }
         Eigen::Matrix3d E0;
-        double longest = 0;
         for (int i = 0; i < 3; ++i)
         {
             E0.col(i) = (ref.row(t[i + 1]) - ref.row(t[0])).transpose();
-            longest = std::max(longest, E0.col(i).norm());
         }
-        const double det = E0.determinant();
-        if (!(std::abs(det) > 1e-12*longest*longest*longest))
+        if (flat(E0))
         {
             continue;
         }
         tets_.push_back(t);
         referenceInverse_.push_back(E0.inverse());
-        lengthSum += std::cbrt(std::abs(det));
+        lengthSum += std::cbrt(std::abs(E0.determinant()));
     }
     if (!tets_.empty())
     {
@@ -124,17 +121,35 @@ Eigen::Matrix3d rbfq::ShapeOptimiser::shapeMap
 }
 
 
-double rbfq::ShapeOptimiser::quality(const Eigen::Matrix3d& S)
+bool rbfq::ShapeOptimiser::flat(const Eigen::Matrix3d& E0)
+{
+    const double longest2 = std::max
+    (
+        E0.col(0).squaredNorm(),
+        std::max(E0.col(1).squaredNorm(), E0.col(2).squaredNorm())
+    );
+    const double det = E0.determinant();
+    return !(det*det > 1e-24*longest2*longest2*longest2);
+}
+
+
+double rbfq::ShapeOptimiser::qualityCubed(const Eigen::Matrix3d& S)
 {
     const double fro = S.squaredNorm();
     if (!(fro > 0))
     {
         return 0;
     }
+    // (3 sign(sigma) |sigma|^(2/3) / fro times the size)^3
     const double sigma = S.determinant();
-    const double c = std::cbrt(sigma);
-    const double shape = 3*c*std::abs(c)/fro;
-    return sigma > 0 ? shape*std::min(sigma, 1/sigma) : shape;
+    const double size = sigma > 0 ? std::min(sigma, 1/sigma) : 1;
+    return 27*(sigma < 0 ? -1 : 1)*sigma*sigma*size*size*size/(fro*fro*fro);
+}
+
+
+double rbfq::ShapeOptimiser::quality(const Eigen::Matrix3d& S)
+{
+    return std::cbrt(qualityCubed(S));
 }
 
 

@@ -166,8 +166,16 @@ public:
     //- The tetrahedra kept (those not flat in the reference)
     int nTets() const { return static_cast<int>(tets_.size()); }
 
+    //- Is a reference tetrahedron (edge matrix E0) flat: |det E0| below
+    //  1e-12 of the cube of its longest edge?
+    static bool flat(const Eigen::Matrix3d& E0);
+
     //- Size-shape ratio of a shape map S (see Description)
     static double quality(const Eigen::Matrix3d& S);
+
+    //- Its cube, without the cube root (the same order, for a pass over a
+    //  whole mesh)
+    static double qualityCubed(const Eigen::Matrix3d& S);
 
     //- The smallest quality of the tetrahedra at these node positions
     double minQuality(const PointArray& nodes) const;
