@@ -38,6 +38,7 @@ Description
 #include "rbfqFoamMessages.H"
 #include "coupledPolyPatch.H"
 #include "primitiveMeshTools.H"
+#include "rbfqFoamCompat.H"
 #include "syncTools.H"
 #include "clockTime.H"
 
@@ -48,17 +49,6 @@ Description
 
 namespace
 {
-
-// primitiveMesh keeps the geometry of given points protected: reach the very
-// functions that checkMeshMotion calls through a using-declaration
-struct MovedGeometry
-:
-    public Foam::primitiveMesh
-{
-    using primitiveMesh::makeFaceCentresAndAreas;
-    using primitiveMesh::makeCellCentresAndVols;
-};
-
 
 // Failures by kind: cells of non-positive volume, wrongly oriented face
 // pyramids (checkMesh's count: per face and side), faces of zero area,
@@ -271,7 +261,7 @@ std::string Foam::rbfQuaternionMotionSolver::worstCellText
         }
     }
     Pstream::listCombineGather(dist, minEqOp<scalar>());
-    Pstream::listCombineScatter(dist);
+    rbfqCompat::broadcastList(dist);
 
     OStringStream os;
     os  << "; the worst cell (moved volume " << sig(worst[0]).c_str()
@@ -304,15 +294,9 @@ void Foam::rbfQuaternionMotionSolver::checkMovedMesh
     vectorField& fAreas = checkFaceAreas_;
     vectorField& cellCtrs = checkCellCentres_;
     scalarField& cellVols = checkCellVolumes_;
-    fCtrs.setSize(m.nFaces());
-    fAreas.setSize(m.nFaces());
-    cellCtrs.setSize(m.nCells());
-    cellVols.setSize(m.nCells());
-
-    (m.*(&MovedGeometry::makeFaceCentresAndAreas))(newPoints, fCtrs, fAreas);
-    (m.*(&MovedGeometry::makeCellCentresAndVols))
+    rbfqCompat::movedGeometry
     (
-        fCtrs, fAreas, cellCtrs, cellVols
+        m, newPoints, fCtrs, fAreas, cellCtrs, cellVols
     );
 
     // The cell centres across coupled (processor) faces: a collective
@@ -379,7 +363,7 @@ void Foam::rbfQuaternionMotionSolver::checkMovedMesh
     n.append(nBadCells);
     n.append(nPyramidCells);
     Pstream::listCombineGather(n, plusEqOp<label>());
-    Pstream::listCombineScatter(n);
+    rbfqCompat::broadcastList(n);
 
     OStringStream what;
     what<< "at time " << m.time().timeName()

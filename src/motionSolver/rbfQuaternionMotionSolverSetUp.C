@@ -13,6 +13,7 @@ Description
 #include "rbfQuaternionMotionSolver.H"
 #include "rbfqFoamMessages.H"
 #include "rbfqFoamConvert.H"
+#include "rbfqFoamCompat.H"
 #include "transformField.H"
 #include "Pstream.H"
 #include "clockTime.H"
@@ -459,7 +460,7 @@ void Foam::rbfQuaternionMotionSolver::setUp()
             scalarList sum(label(e.size()));
             std::copy(e.data(), e.data() + e.size(), sum.begin());
             Pstream::listCombineGather(sum, plusEqOp<scalar>());
-            Pstream::listCombineScatter(sum);
+            rbfqCompat::broadcastList(sum);
             std::copy(sum.begin(), sum.end(), e.data());
         };
     }
@@ -682,7 +683,9 @@ void Foam::rbfQuaternionMotionSolver::storeState()
     if (motion_->interpolation().reduced())
     {
         const std::vector<int>& sel = motion_->selection();
-        state_->set("selection", labelList(sel.begin(), sel.end()));
+        labelList selection(label(sel.size()));
+        std::copy(sel.begin(), sel.end(), selection.begin());
+        state_->set("selection", selection);
     }
 }
 
