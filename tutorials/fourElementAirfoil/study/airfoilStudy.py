@@ -408,10 +408,10 @@ def write_table(path, case, runs, locs, conf, cap, mesh, scale, quick, seconds):
         w("The whole airfoil turning about the origin, 1° per step, until the "
           "first invalid mesh (at most %d°). Mesh: %s." % (cap, meshtext))
     w("Each cell: mean / standard deviation / minimum of the size-shape quality "
-      "f_ss (METHOD.md section 5); *inverted*: the mesh was invalid by then "
+      "f_ss (doc/method.md section 5); *inverted*: the mesh was invalid by then "
       "(checkMesh's criterion: a non-positive volume or a wrongly oriented face "
       "pyramid). Near: the cells within %g of the airfoil's walls. Rows marked ↳ "
-      "are the thesis's figures (METHOD.md section 6%s)." % (
+      "are the thesis's figures (doc/method.md section 6%s)." % (
           conf["distance"], "; in the down table: they are for the "
           "high-lift setting" if slats and len(dirs) == 2 else ""))
     w("")
