@@ -2,7 +2,8 @@
 #------------------------------------------------------------------------------
 # The leaf study (tutorials/sycamoreLeaf/Allstudy) in its quick form: coarse
 # mesh, a subset of the thesis's settings, up to 30 degrees.  Checks:
-#   - ./Allstudy -quick ends with status 0 in well under two minutes;
+#   - ./Allstudy -quick ends with status 0 (its time is printed, not
+#     checked: speed belongs in tests/benchmarks);
 #   - the table has its rows: inverse quadratic eps 1 (refused by the library
 #     with its message, then the nearest settings that solve, labelled as
 #     such; or solved as stated), Wendland C2, the hybrid, the Laplacian
@@ -27,9 +28,6 @@ else
     tail -20 log.Allstudy
     finish
 fi
-
-[ $((SECONDS - t0)) -lt 120 ] && pass "under two minutes" \
-    || fail "took $((SECONDS - t0)) s"
 
 table=study/results/table.md
 if [ -s "$table" ]

@@ -105,11 +105,7 @@ then
     fi
 fi
 
-if [ $((SECONDS - t0)) -lt 120 ]
-then
-    pass "under two minutes ($((SECONDS - t0)) s)"
-else
-    fail "took $((SECONDS - t0)) s"
-fi
+# The time taken, for information only: speed belongs in tests/benchmarks
+echo "  (mesh and runs: $((SECONDS - t0)) s)"
 
 finish
