@@ -10,22 +10,10 @@
 # shellcheck disable=SC1091
 . "$(dirname "$0")/testFunctions"
 
-makeCase()
-{
-    local dir="$RBFQ_TEST_DIR/$1"
-    rm -rf "$dir"
-    cp -r "$RBFQ_TOP/tests/integration/cases/box3D" "$dir"
-    (
-        cd "$dir" || exit 1
-        gmsh -3 -format msh22 box.geo -o box.msh > log.gmsh 2>&1 &&
-        gmshToFoam box.msh > log.gmshToFoam 2>&1 &&
-        cp -r 0.orig 0
-    ) || { fail "mesh generation in $dir"; return 1; }
-    echo "$dir"
-}
-
-serial="$(makeCase box3DSerial)" || finish
-parallel="$(makeCase box3DParallel)" || finish
+serial="$(gmshCase box3D box3DSerial)" \
+    || { fail "mesh generation in $RBFQ_TEST_DIR/box3DSerial"; finish; }
+parallel="$(gmshCase box3D box3DParallel)" \
+    || { fail "mesh generation in $RBFQ_TEST_DIR/box3DParallel"; finish; }
 
 if (cd "$serial" && moveDynamicMesh > log.moveDynamicMesh 2>&1)
 then

@@ -300,15 +300,14 @@ fi
 #------------------------------------------------------------------------------
 # 5. 3D: tetrahedra
 
+# The box case $top/$1: rbf, Wendland C0, supportRadius 1, checkMotion
+# warn, 18 steps, every step written, the debug switch on
 boxCase()
 {
-    rm -rf "$1"
-    cp -r "$RBFQ_TOP/tests/integration/cases/box3D" "$1"
+    gmshCase box3D "$(basename "$top")/$1" > /dev/null \
+        || { fail "3D mesh $top/$1"; return 1; }
     (
-        cd "$1" || exit 1
-        gmsh -3 -format msh22 box.geo -o box.msh > log.gmsh 2>&1 &&
-        gmshToFoam box.msh > log.gmshToFoam 2>&1 &&
-        cp -r 0.orig 0 &&
+        cd "$top/$1" || exit 1
         for setting in "method rbf" "kernel WendlandC0" "supportRadius 1" \
             "checkMotion warn" "weight" "weightShapeParameter"
         do
@@ -321,11 +320,11 @@ boxCase()
         foamDictionary system/controlDict -entry writeInterval -set 1 &&
         printf 'libs ("librbfQuaternion.so");\nDebugSwitches { rbfQuaternion 1; }\n' \
             >> system/controlDict
-    ) > /dev/null 2>&1 || { fail "3D case $1"; return 1; }
+    ) > /dev/null 2>&1 || { fail "3D case $top/$1"; return 1; }
 }
 
 box="$top/box3D"
-boxCase "$box" || finish
+boxCase box3D || finish
 cd "$box" || exit 1
 if moveDynamicMesh > log.moveDynamicMesh 2>&1 && grep -q "^End" log.moveDynamicMesh
 then
@@ -360,7 +359,7 @@ else
 fi
 
 boxPar="$top/box3DParallel"
-boxCase "$boxPar" || finish
+boxCase box3DParallel || finish
 cd "$boxPar" || exit 1
 parallelAgrees 3D 18 "$box"
 

@@ -14,25 +14,21 @@
 # shellcheck disable=SC1091
 . "$(dirname "$0")/testFunctions"
 
+# makeCase name [method] -> prints dir; non-zero status on failure
 makeCase()
 {
-    local dir="$RBFQ_TEST_DIR/$1"
-    rm -rf "$dir"
-    cp -r "$RBFQ_TOP/tests/integration/cases/halfBox3D" "$dir"
+    local dir
+    dir="$(gmshCase halfBox3D "$1")" &&
     (
-        cd "$dir" || exit 1
-        gmsh -3 -format msh22 box.geo -o box.msh > log.gmsh 2>&1 &&
-        gmshToFoam box.msh > log.gmshToFoam 2>&1 &&
+        cd "$dir" &&
         foamDictionary -entry entry0/symmetry/type -set symmetryPlane \
             constant/polyMesh/boundary > /dev/null &&
-        cp -r 0.orig 0 &&
         if [ -n "${2:-}" ]
         then
             foamDictionary -precision 17 -entry rbfQuaternionCoeffs/method -set "$2" \
                 constant/dynamicMeshDict > /dev/null
         fi
-    ) || { fail "mesh generation in $dir"; return 1; }
-    echo "$dir"
+    ) && echo "$dir"
 }
 
 # checkCase dir label: symmetry points in the plane, body rigid
@@ -65,7 +61,8 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 
 for method in hybrid rigidMotionRbf
 do
-    dir="$(makeCase "half_$method" "$method")" || continue
+    dir="$(makeCase "half_$method" "$method")" \
+        || { fail "$method: mesh generation in $RBFQ_TEST_DIR/half_$method"; continue; }
     if (cd "$dir" && moveDynamicMesh > log.moveDynamicMesh 2>&1)
     then
         pass "$method: run to 20 degrees"
@@ -85,8 +82,8 @@ do
 done
 
 serial="$RBFQ_TEST_DIR/half_rigidMotionRbf"
-parallel="$(makeCase half_parallel rigidMotionRbf)"
-if [ -n "$parallel" ] && (
+parallel="$RBFQ_TEST_DIR/half_parallel"
+if makeCase half_parallel rigidMotionRbf > /dev/null && (
     cd "$parallel" &&
     decomposePar > log.decomposePar 2>&1 &&
     mpirun -np 2 --oversubscribe moveDynamicMesh -parallel > log.moveDynamicMesh 2>&1 &&

@@ -16,16 +16,13 @@
 # shellcheck disable=SC1091
 . "$(dirname "$0")/testFunctions"
 
+# makeCase name method steps -> prints dir; non-zero status on failure
 makeCase()
 {
-    local dir="$RBFQ_TEST_DIR/$1" method="$2" steps="$3"
-    rm -rf "$dir"
-    cp -r "$RBFQ_TOP/tests/integration/cases/box3D" "$dir"
+    local dir method="$2" steps="$3"
+    dir="$(gmshCase box3D "$1")" &&
     (
-        cd "$dir" || exit 1
-        gmsh -3 -format msh22 box.geo -o box.msh > log.gmsh 2>&1 &&
-        gmshToFoam box.msh > log.gmshToFoam 2>&1 &&
-        cp -r 0.orig 0 &&
+        cd "$dir" &&
         foamDictionary -precision 17 -entry rbfQuaternionCoeffs/movingPatches/body \
             -set "{ solidBodyMotionFunction oscillatingRotatingMotion;
                     origin (0.2 0.1 0); amplitude (0 15 0);
@@ -37,8 +34,7 @@ makeCase()
             system/controlDict > /dev/null &&
         foamDictionary -precision 17 -entry writeInterval -set 1000 \
             system/controlDict > /dev/null
-    ) || { fail "case set-up in $dir"; return 1; }
-    echo "$dir"
+    ) && echo "$dir"
 }
 
 # run dir -> peak resident set size in kB in $rss
@@ -50,8 +46,10 @@ run()
 
 for method in rigidMotionRbf
 do
-    long="$(makeCase "long_$method" "$method" 2000)" || continue
-    short="$(makeCase "short_$method" "$method" 200)" || continue
+    long="$(makeCase "long_$method" "$method" 2000)" \
+        || { fail "$method: case set-up in $RBFQ_TEST_DIR/long_$method"; continue; }
+    short="$(makeCase "short_$method" "$method" 200)" \
+        || { fail "$method: case set-up in $RBFQ_TEST_DIR/short_$method"; continue; }
     run "$short"; rssShort="$rss"
     run "$long"; rssLong="$rss"
     if grep -q '^End' "$long/log.moveDynamicMesh" && [ -d "$long/2000" ]

@@ -111,21 +111,8 @@ PYEOF
 #------------------------------------------------------------------------------
 # The 3D box body
 
-boxCase()
-{
-    local dir="$RBFQ_TEST_DIR/$1"
-    rm -rf "$dir"
-    cp -r "$RBFQ_TOP/tests/integration/cases/box3D" "$dir"
-    (
-        cd "$dir" || exit 1
-        gmsh -3 -format msh22 box.geo -o box.msh > log.gmsh 2>&1 &&
-        gmshToFoam box.msh > log.gmshToFoam 2>&1 &&
-        cp -r 0.orig 0
-    ) && useRigidMotionRbf "$dir" || { fail "box case $dir"; return 1; }
-    echo "$dir"
-}
-
-boxSerial="$(boxCase rigidParallelBoxSerial)" || finish
+boxSerial="$(gmshCase box3D rigidParallelBoxSerial)" && useRigidMotionRbf "$boxSerial" \
+    || { fail "box case $RBFQ_TEST_DIR/rigidParallelBoxSerial"; finish; }
 boxParallel="$RBFQ_TEST_DIR/rigidParallelBoxParallel"
 rm -rf "$boxParallel"
 cp -r "$boxSerial" "$boxParallel"
