@@ -25,13 +25,8 @@ fi
 grep -q "Mesh OK." "$serial/log.checkMesh" && [ -d "$serial/10" ] \
     && pass "checkMesh clean at 20 degrees" || fail "checkMesh at 20 degrees"
 
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-if (
-    cd "$parallel" &&
-    decomposePar > log.decomposePar 2>&1 &&
-    mpirun -np 2 --oversubscribe moveDynamicMesh -parallel > log.moveDynamicMesh 2>&1 &&
-    reconstructPar -latestTime > log.reconstructPar 2>&1
-)
+if moveParallel "$parallel" log.moveDynamicMesh &&
+    (cd "$parallel" && reconstructPar -latestTime > log.reconstructPar 2>&1)
 then
     pass "parallel run (2 processors)"
 else

@@ -33,8 +33,6 @@
 # shellcheck disable=SC1091
 . "$(dirname "$0")/qualityFunctions"
 
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-
 top="$RBFQ_TEST_DIR/checkMotionCost"
 rm -rf "$top"; mkdir -p "$top"
 
@@ -130,9 +128,7 @@ verdictsAgree()
 parallelAgrees()
 {
     local n
-    if decomposePar > log.decomposePar 2>&1 \
-        && mpirun -np 2 moveDynamicMesh -parallel > log.moveDynamicMesh 2>&1 \
-        && grep -q "^End" log.moveDynamicMesh
+    if moveParallel "$PWD" log.moveDynamicMesh && grep -q "^End" log.moveDynamicMesh
     then
         n="$(verdictsAgree log.moveDynamicMesh)"
         warnings log.moveDynamicMesh > warnings.txt
@@ -283,8 +279,7 @@ parStop="$top/ogridParallelStop"
 ogridCase "$parStop" stop 5 || finish
 cd "$parStop" || exit 1
 foamDictionary system/controlDict -entry DebugSwitches -remove > /dev/null 2>&1
-decomposePar > log.decomposePar 2>&1
-mpirun -np 2 moveDynamicMesh -parallel > log.moveDynamicMesh 2>&1 \
+moveParallel "$parStop" log.moveDynamicMesh \
     && fail "stop, 2 processors: moveDynamicMesh succeeded"
 latest="$(foamListTimes -processor -latestTime 2>/dev/null | tail -1)"
 if [ "$(warnings log.moveDynamicMesh | sort -u)" = "$firstWarning" ] \

@@ -26,7 +26,6 @@
 # shellcheck disable=SC1091
 . "$(dirname "$0")/testFunctions"
 
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export PYTHONPATH="$RBFQ_TOP/tests/integration"
 
 # makeCase name [lidLast] -> prints dir; the lid's patch first in the
@@ -49,18 +48,15 @@ makeCase()
     echo "$dir"
 }
 
-# runParallel dir -> 2 processors, the last time reconstructed
-runParallel()
+# moveReconstruct dir -> 2 processors (log.moveDynamicMesh.parallel), the
+# last time reconstructed; the status is the run's, or reconstructPar's
+# failure
+moveReconstruct()
 {
-    (
-        cd "$1" &&
-        decomposePar > log.decomposePar 2>&1 &&
-        mpirun -np 2 --oversubscribe moveDynamicMesh -parallel \
-            > log.moveDynamicMesh.parallel 2>&1
-        rc=$?
-        reconstructPar -latestTime > log.reconstructPar 2>&1 || exit 1
-        exit $rc
-    )
+    moveParallel "$1" log.moveDynamicMesh.parallel
+    local rc=$?
+    (cd "$1" && reconstructPar -latestTime > log.reconstructPar 2>&1) || return 1
+    return $rc
 }
 
 # keepSerial dir time... -> the serial run's times moved to dir/serial
@@ -165,7 +161,7 @@ PYEOF
 
 # a. Parallel: each processor's condition sets its own patch points
 keepSerial "$first" 1 2 3 4
-if runParallel "$first" && [ -d "$first/4" ]
+if moveReconstruct "$first" && [ -d "$first/4" ]
 then
     sameAsSerial "$first" 4 && pass "a: 2 processors give the serial points" ||
         fail "parallel table run differs from serial"
@@ -238,7 +234,7 @@ PYEOF
 # c. Parallel: infinite values on the last processor's copies of the points
 # of x = 0.5 only (the other processor has them too, finite)
 keepSerial "$coded" 1 2 3
-runParallel "$coded"
+moveReconstruct "$coded"
 rc=$?
 plog="$coded/log.moveDynamicMesh.parallel"
 [ "$rc" -ne 0 ] && [ -d "$coded/processor1/3" ] &&

@@ -57,8 +57,6 @@ assert len(onBody) > 50 and err < 1e-12
 PYEOF
 }
 
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-
 for method in hybrid rigidMotionRbf
 do
     dir="$(makeCase "half_$method" "$method")" \
@@ -83,12 +81,9 @@ done
 
 serial="$RBFQ_TEST_DIR/half_rigidMotionRbf"
 parallel="$RBFQ_TEST_DIR/half_parallel"
-if makeCase half_parallel rigidMotionRbf > /dev/null && (
-    cd "$parallel" &&
-    decomposePar > log.decomposePar 2>&1 &&
-    mpirun -np 2 --oversubscribe moveDynamicMesh -parallel > log.moveDynamicMesh 2>&1 &&
-    reconstructPar -latestTime > log.reconstructPar 2>&1
-)
+if makeCase half_parallel rigidMotionRbf > /dev/null &&
+    moveParallel "$parallel" log.moveDynamicMesh &&
+    (cd "$parallel" && reconstructPar -latestTime > log.reconstructPar 2>&1)
 then
     PYTHONPATH="$RBFQ_TOP/tests/integration" /usr/bin/python3 - "$serial" "$parallel" <<'PYEOF' && pass "2 processors equal serial" || fail "parallel points"
 import sys

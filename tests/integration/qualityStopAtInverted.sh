@@ -144,9 +144,7 @@ fi
 mkdir -p parallel
 cp -r system constant 0 parallel/
 cd parallel || exit 1
-if decomposePar > log.decomposePar 2>&1 \
-    && mpirun --allow-run-as-root -np 2 moveDynamicMesh -parallel \
-        > log.moveDynamicMesh 2>&1 \
+if moveParallel "$PWD" log.moveDynamicMesh \
     && grep -q "FIRST INVERTED CELLS" log.moveDynamicMesh
 then
     pass "parallel run (2 processors) stops at the inversion, exit 0"
@@ -154,8 +152,7 @@ else
     fail "parallel run (see $case/parallel/log.*)"
 fi
 rm -rf postProcessing
-mpirun --allow-run-as-root -np 2 postProcess -parallel \
-    > log.postProcess.parallel 2>&1
+parallelRun "$PWD" log.postProcess.parallel postProcess
 cp "$table" parallel.dat
 rm -rf postProcessing
 reconstructPar > log.reconstructPar 2>&1

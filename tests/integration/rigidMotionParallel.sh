@@ -15,8 +15,6 @@
 # shellcheck disable=SC1091
 . "$(dirname "$0")/testFunctions"
 
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-
 T=200
 T1=190
 
