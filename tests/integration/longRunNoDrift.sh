@@ -3,7 +3,7 @@
 # A long run: the 3D box body (tests/integration/cases/box3D) pitching
 # +-15 degrees (oscillatingRotatingMotion, period 20 steps) for 2000 steps,
 # 100 periods, with rigidMotionRbf (the method with a state carried from
-# step to step; about 4 minutes of CPU, moveDynamicMesh's own checkMesh of
+# step to step; about 2 minutes of CPU, moveDynamicMesh's own checkMesh of
 # every step being most of it):
 #   - the points at step 2000 (a whole number of periods) are back at the
 #     reference to round-off (1e-10 relative to the domain): nothing
@@ -15,6 +15,14 @@
 #------------------------------------------------------------------------------
 # shellcheck disable=SC1091
 . "$(dirname "$0")/testFunctions"
+
+# Peak memory comes from GNU time (Debian's time package, which
+# etc/bootstrap installs; a user's own environment may lack it)
+if [ ! -x /usr/bin/time ]
+then
+    echo "  skipped: /usr/bin/time not found (install Debian's time package)"
+    exit 77
+fi
 
 # makeCase name method steps -> prints dir; non-zero status on failure
 makeCase()
