@@ -27,8 +27,12 @@ export RBFQ_PROJECT_DIR="${RBFQ_PROJECT_DIR:-$top}"
 export RBFQ_EIGEN_INC="${RBFQ_EIGEN_INC:-/usr/include/eigen3}"
 export RBFQ_NANOFLANN_INC="${RBFQ_NANOFLANN_INC:-/usr/include}"
 
-# Unpacked once into the build folder, with v2412's own lnInclude folders
-work="$top/build/v2412"
+# Unpacked once into the build folder, with v2412's own lnInclude folders.
+# Under a folder named noLink: wmake links every header and source below
+# the project into the project's own lnInclude, except below such folders,
+# and v2412's headers there would be found before v1912's by the build
+rm -rf "$top/build/v2412"           # where an earlier version unpacked it
+work="$top/build/noLink/v2412"
 stamp="$work/.ready"
 if [ ! -f "$stamp" ] || [ "$tarball" -nt "$stamp" ]
 then
