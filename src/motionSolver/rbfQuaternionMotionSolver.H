@@ -260,6 +260,10 @@ SourceFiles
     rbfQuaternionMotionSolverRead.C
     rbfQuaternionMotionSolverRepair.C
     rbfQuaternionMotionSolverSetUp.C
+    rbfQuaternionMotionSolverSettings.C
+    rbfQuaternionMotionSolverState.C
+    rbfQuaternionMotionSolverStep.C
+    rbfQuaternionMotionSolverConstraints.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -273,6 +277,10 @@ SourceFiles
 
 #include "MeshMotion.H"
 #include "BoundarySurface.H"
+#include "BoundaryCentres.H"
+#include "MirrorPlane.H"
+#include "MotionPlane.H"
+#include "ShapeOptimiser.H"
 
 #include <memory>
 #include <vector>
@@ -293,25 +301,6 @@ class rbfQuaternionMotionSolver
 {
     // Private Data
 
-        //- Where a centre comes from
-        struct CentreSource
-        {
-            //- Index into movingPatchIDs_, or -1 for a static patch point
-            int moving;
-
-            //- Index into that moving patch's merged surface
-            int point;
-
-            //- The mirror image across the symmetry plane of that point?
-            bool mirror;
-        };
-
-        //- The symmetry plane whose mirror images of the centres are
-        //  centres too (the interpolated motion is then symmetric about
-        //  it): its unit normal (zero: none) and a point on it
-        vector mirrorNormal_ = Zero;
-        point mirrorOrigin_ = Zero;
-
         //- Moving patch ids
         labelList movingPatchIDs_;
 
@@ -324,8 +313,13 @@ class rbfQuaternionMotionSolver
         //- The empty direction of a 2D case, -1 in 3D
         label emptyDir_ = -1;
 
-        //- Unit normal of the plane of a 2D case
-        rbfq::Vec3 planeNormal_ = rbfq::Vec3::Zero();
+        //- The plane of a 2D case (none in 3D)
+        rbfq::MotionPlane plane_;
+
+        //- The symmetry plane whose mirror images of the centres are
+        //  centres too (the interpolated motion is then symmetric about
+        //  it); inactive: none
+        rbfq::MirrorPlane mirror_;
 
         //- Each moving patch gathered over all processors
         std::vector<rbfq::BoundarySurface> surfaces_;
@@ -333,8 +327,8 @@ class rbfQuaternionMotionSolver
         //- Per moving patch, per processor: local patch point -> merged point
         std::vector<std::vector<std::vector<int>>> pieceToMerged_;
 
-        //- Where each centre comes from
-        std::vector<CentreSource> centreSources_;
+        //- The centres and where each comes from
+        std::unique_ptr<rbfq::BoundaryCentres> centres_;
 
         //- The points this processor moves (not on moving/static patches)
         labelList freePoints_;
@@ -361,7 +355,7 @@ class rbfQuaternionMotionSolver
 
         //- The motion check's geometry of the moved mesh (face centres and
         //  areas, cell centres and volumes), kept from step to step: fresh
-        //  memory every step costs up to a third of the check (page faults)
+        //  memory every step costs much of the check (page faults)
         vectorField checkFaceCentres_;
         vectorField checkFaceAreas_;
         vectorField checkCellCentres_;
@@ -395,81 +389,266 @@ class rbfQuaternionMotionSolver
         //  unset for methods without a state
         autoPtr<IOdictionary> state_;
 
+        //- One step's motion of the moving patches
+        struct BoundaryMotion
+        {
+            //- Per moving patch: the displacement of its gathered points
+            std::vector<rbfq::PointArray> surfaceDisp;
+
+            //- Per moving patch: the rigid motion of its gathered points
+            std::vector<std::vector<rbfq::RigidMotion>> surfaceMotions;
+
+            //- Per moving patch: the displacement of its local points
+            List<vectorField> localDisp;
+
+            //- The largest displacement of a moving patch point
+            scalar maxDisp = 0;
+        };
+
+        //- One step's shape repair and motion check times (-1: not run)
+        struct StepTimes
+        {
+            scalar repair = -1;
+            scalar check = -1;
+        };
+
 
     // Private Member Functions
 
-        //- Reject keywords this solver does not know (misspellings)
-        void checkKeywords() const;
+        // Reading (rbfQuaternionMotionSolverRead.C)
 
-        //- Read checkMotion
-        void readCheckMotion();
+            //- Reject keywords this solver does not know (misspellings)
+            void checkKeywords() const;
 
-        //- Check the mesh of the moved points (checkMotion warn or stop:
-        //  a warning or a FatalError with the failures' counts)
-        void checkMovedMesh(const pointField& newPoints);
+            //- Read checkMotion
+            void readCheckMotion();
 
-        //- For the check's message: where the worst invalid cell (flagged
-        //  in badCell) is, and how far from the two closest moving or
-        //  static patches (collective)
-        std::string worstCellText
-        (
-            const pointField& newPoints,
-            const vectorField& cellCtrs,
-            const scalarField& cellVols,
-            const std::vector<unsigned char>& badCell
-        ) const;
+            //- Read the shapeRepair sub-dictionary
+            void readShapeRepair();
 
-        //- Read the shapeRepair sub-dictionary
-        void readShapeRepair();
+            //- The patches a selector of keyword names: a patch of that
+            //  name, the patches of a group of that name, or those whose
+            //  name or a group matches a pattern (FatalIOError if none)
+            labelList selectPatches
+            (
+                const wordRe& selector,
+                const char* keyword
+            ) const;
 
-        //- Per cell, the smallest mean ratio of its tetrahedra's maps from
-        //  the reference (rbfQuaternionMotionSolverRepair.C)
-        scalarField cellShapeQualities(const pointField& newPoints) const;
+            //- Read movingPatches: the patches and their motions
+            void readMovingPatches();
 
-        //- Repair the cells below shapeRepair's minQuality: move the free
-        //  points of their region in disp (collective)
-        void repairShapes(vectorField& disp);
+            //- Read the motion of moving patch m from its dictionary (an
+            //  empty one: from pointDisplacement)
+            void readPatchMotion(const label m, const dictionary& pd);
 
-        //- Read the patch selections and motions
-        void readPatches();
+            //- Check that the moving patches without a motion here have
+            //  a condition in pointDisplacement that sets values
+            void checkMovingConditions() const;
 
-        //- Core settings from the dictionary (FatalIOError on bad values)
-        rbfq::MeshMotion::Settings readSettings() const;
+            //- Read staticPatches (default: every other non-constraint
+            //  patch)
+            void readStaticPatches();
 
-        //- Gather the patches, build centres and the core's set-up
-        void setUp();
+            //- Read the patch selections and motions
+            void readPatches();
 
-        //- The symmetry plane to mirror the centres across, if there is
-        //  exactly one symmetryPlane patch
-        void findMirrorPlane();
+        // Settings (rbfQuaternionMotionSolverSettings.C)
 
-        //- The mirror image of a rigid motion across the mirror plane
-        rbfq::RigidMotion mirrored(const rbfq::RigidMotion& m) const;
+            //- Core settings from the dictionary (FatalIOError on bad
+            //  values)
+            rbfq::MeshMotion::Settings readSettings() const;
 
-        //- Reject the patches this solver cannot follow (wedge, cyclic)
-        //  and find the sliding points of symmetry patches
-        void setConstraints(const boolList& onBoundary);
+            //- Read the kernel and the parameter it takes into s
+            void readKernel(rbfq::MeshMotion::Settings& s) const;
 
-        //- Read the method's state of the start time, if there is one
-        void readState();
+            //- Read the polynomial, solver and conditioning into s
+            void readRbfOptions(rbfq::MeshMotion::Settings& s) const;
 
-        //- Copy the method's state into state_ (written with the time)
-        void storeState();
+            //- Read the data reduction's keywords into s
+            void readReduction(rbfq::MeshMotion::Settings& s) const;
 
-        //- A point in the plane of a 2D case (the position itself in 3D)
-        point project(const point& p) const;
+            //- Read the method's own keywords into s
+            void readMethodKeywords(rbfq::MeshMotion::Settings& s) const;
 
-        //- Displacement of the points of moving patch m (local patch
-        //  points): its solid-body motion, or its condition's values in
-        //  pointDisplacement (evaluated by solve)
-        tmp<vectorField> patchDisplacement(const label m) const;
+        // Set-up (rbfQuaternionMotionSolverSetUp.C)
+
+            //- Gather the patches, build centres and the core's set-up
+            void setUp();
+
+            //- The empty direction of a 2D case (FatalError for 1D)
+            void findPlane();
+
+            //- Gather every moving patch over the processors (surfaces_,
+            //  pieceToMerged_)
+            void gatherMovingPatches(const scalar mergeTol);
+
+            //- The default lengths (a quarter of the moving patches'
+            //  extent) of the settings that have none
+            void defaultLengths
+            (
+                rbfq::MeshMotion::Settings& settings,
+                const scalar mergeTol
+            ) const;
+
+            //- Collect the centres (centres_) from the moving and static
+            //  patches of every processor
+            void collectCentres(const scalar mergeTol);
+
+            //- Find the points this processor moves (freePoints_) and
+            //  return the positions to evaluate (2D: one per column)
+            rbfq::PointArray findFreePoints();
+
+            //- In parallel, share the reduction's error measurement over
+            //  the processors
+            void shareReduction(rbfq::MeshMotion::Settings& settings) const;
+
+            //- Construct the core's motion (FatalError if it fails)
+            void constructMotion
+            (
+                const rbfq::MeshMotion::Settings& settings,
+                const rbfq::PointArray& freePositions
+            );
+
+            //- The set-up's log line
+            void logSetUp(const scalar setUpTime) const;
+
+        // Boundary constraints (rbfQuaternionMotionSolverConstraints.C)
+
+            //- Reject the patches this solver cannot follow (wedge,
+            //  cyclic)
+            void checkConstraintPatches() const;
+
+            //- Find the sliding points of symmetry patches (not on
+            //  moving or static patches) and their projections
+            void findSlidingPoints(const boolList& onBoundary);
+
+            //- The symmetry plane to mirror the centres across, if there
+            //  is exactly one symmetryPlane patch
+            void findMirrorPlane();
+
+        // State (rbfQuaternionMotionSolverState.C)
+
+            //- Read the method's state of the start time, if there is one
+            void readState();
+
+            //- Copy the method's state into state_ (written with the time)
+            void storeState();
+
+        // Per step (rbfQuaternionMotionSolverStep.C)
+
+            //- A point in the plane of a 2D case (the position itself in
+            //  3D)
+            point project(const point& p) const;
+
+            //- Displacement of the points of moving patch m (local patch
+            //  points): its solid-body motion, or its condition's values
+            //  in pointDisplacement (evaluated by solve)
+            tmp<vectorField> patchDisplacement(const label m) const;
+
+            //- The displacement of moving patch m's gathered points
+            //  (FatalError if not finite)
+            rbfq::PointArray surfaceDisplacement
+            (
+                const label m,
+                const vectorField& localDisp
+            ) const;
+
+            //- The boundary's motion this step
+            BoundaryMotion gatherBoundaryMotion() const;
+
+            //- Move the free points by the core's motion for the centres'
+            //  displacements and rigid motions
+            void moveFreePoints
+            (
+                const BoundaryMotion& boundary,
+                rbfq::MeshMotion::Timings& timings
+            );
+
+            //- Set the points of the moving and static patches to exactly
+            //  their motion, and their conditions' values
+            void setBoundaryValues(List<vectorField>& localDisp);
+
+            //- The shape repair and the motion check, if on
+            StepTimes repairAndCheck();
+
+            //- The step's log lines
+            void logStep
+            (
+                const scalar totalTime,
+                const rbfq::MeshMotion::Timings& timings,
+                const StepTimes& times,
+                const scalar maxBoundaryDisp
+            ) const;
+
+        // Motion check (rbfQuaternionMotionSolverCheck.C)
+
+            //- Check the mesh of the moved points (checkMotion warn or
+            //  stop: a warning or a FatalError with the failures' counts)
+            void checkMovedMesh(const pointField& newPoints);
+
+            //- For the check's message: where the worst invalid cell
+            //  (flagged in badCell) is, and how far from the two closest
+            //  moving or static patches (collective)
+            std::string worstCellText
+            (
+                const pointField& newPoints,
+                const vectorField& cellCtrs,
+                const scalarField& cellVols,
+                const std::vector<unsigned char>& badCell
+            ) const;
+
+        // Shape repair (rbfQuaternionMotionSolverRepair.C)
+
+            //- Per cell, the smallest size-shape ratio of its tetrahedra's
+            //  maps from the reference
+            scalarField cellShapeQualities(const pointField& newPoints) const;
+
+            //- The cells to repair (those below minQuality and layers rings
+            //  around them): false if none, or too many (a warning)
+            bool markRepairRegion
+            (
+                const scalarField& q,
+                boolList& regionCell,
+                label& nBad,
+                label& nRegion
+            ) const;
+
+            //- The points the repair must not move: not free, or with a
+            //  cell outside the region (on any processor)
+            boolList repairBlockedPoints(const boolList& regionCell) const;
+
+            //- This processor's part of the region as rbfq::RepairProblem
+            //  takes it: its points, their node data, the cell codes
+            void packRepairRegion
+            (
+                const boolList& regionCell,
+                const boolList& blocked,
+                const pointField& newPoints,
+                DynamicList<label>& nodePoints,
+                scalarField& nodeData,
+                labelList& cellCodes
+            ) const;
+
+            //- Gather the region on the master, optimise there, return
+            //  this processor's points of it (collective)
+            pointField solveRepair
+            (
+                scalarField& nodeData,
+                labelList& cellCodes,
+                rbfq::ShapeOptimiser::Result& outcome,
+                label& nMoving
+            ) const;
+
+            //- Repair the cells below shapeRepair's minQuality: move the
+            //  free points of their region in disp (collective)
+            void repairShapes(vectorField& disp);
 
         //- No copy construct
         rbfQuaternionMotionSolver(const rbfQuaternionMotionSolver&) = delete;
 
         //- No copy assignment
         void operator=(const rbfQuaternionMotionSolver&) = delete;
-
 
 public:
 

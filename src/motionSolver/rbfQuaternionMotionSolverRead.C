@@ -149,7 +149,61 @@ void Foam::rbfQuaternionMotionSolver::readShapeRepair()
 }
 
 
-void Foam::rbfQuaternionMotionSolver::readPatches()
+Foam::labelList Foam::rbfQuaternionMotionSolver::selectPatches
+(
+    const wordRe& sel,
+    const char* keyword
+) const
+{
+    // A patch named literally must be a wall-like patch; processor and
+    // constraint patches (empty, symmetry, wedge, cyclic, ...) that a group
+    // or a pattern takes in are left out.
+    const dictionary& d = coeffDict();
+    const polyBoundaryMesh& pbm = mesh().boundaryMesh();
+    labelList ids;
+    const label named = sel.isPattern() ? -1 : pbm.findPatchID(sel);
+    forAll(pbm, patchi)
+    {
+        const polyPatch& pp = pbm[patchi];
+        bool match = sel.match(pp.name());
+        for (const word& g : pp.inGroups())
+        {
+            match = match || sel.match(g);
+        }
+        if (!match || isA<processorPolyPatch>(pp))
+        {
+            continue;
+        }
+        if (polyPatch::constraintType(pp.type()))
+        {
+            if (patchi == named)
+            {
+                FatalIOErrorInFunction(d)
+                    << "rbfQuaternion: patch '" << pp.name() << "' in '"
+                    << keyword << "' is of constraint type " << pp.type()
+                    << " and cannot be a moving or static patch." << nl
+                    << exit(FatalIOError);
+            }
+            continue;
+        }
+        ids.append(patchi);
+    }
+    if (ids.empty())
+    {
+        wordList groups(pbm.groupPatchIDs().sortedToc());
+        FatalIOErrorInFunction(d)
+            << "rbfQuaternion: unknown patch '" << sel.c_str() << "' in '"
+            << keyword << "' (no patch, patch group or, for a quoted"
+            << " regular expression, matching patch)." << nl
+            << "Valid patches: " << flatOutput(userPatchNames(pbm)) << nl
+            << "Patch groups: " << flatOutput(groups) << nl
+            << exit(FatalIOError);
+    }
+    return ids;
+}
+
+
+void Foam::rbfQuaternionMotionSolver::readMovingPatches()
 {
     const dictionary& d = coeffDict();
     const polyBoundaryMesh& pbm = mesh().boundaryMesh();
@@ -201,55 +255,6 @@ void Foam::rbfQuaternionMotionSolver::readPatches()
             << exit(FatalIOError);
     }
 
-    // The patches a selector names: a patch of that name, the patches of a
-    // group of that name, or those whose name or a group matches a pattern.
-    // A patch named literally must be a wall-like patch; processor and
-    // constraint patches (empty, symmetry, wedge, cyclic, ...) that a group
-    // or a pattern takes in are left out.
-    auto selectPatches = [&](const wordRe& sel, const char* keyword)
-    {
-        labelList ids;
-        const label named = sel.isPattern() ? -1 : pbm.findPatchID(sel);
-        forAll(pbm, patchi)
-        {
-            const polyPatch& pp = pbm[patchi];
-            bool match = sel.match(pp.name());
-            for (const word& g : pp.inGroups())
-            {
-                match = match || sel.match(g);
-            }
-            if (!match || isA<processorPolyPatch>(pp))
-            {
-                continue;
-            }
-            if (polyPatch::constraintType(pp.type()))
-            {
-                if (patchi == named)
-                {
-                    FatalIOErrorInFunction(d)
-                        << "rbfQuaternion: patch '" << pp.name() << "' in '"
-                        << keyword << "' is of constraint type " << pp.type()
-                        << " and cannot be a moving or static patch." << nl
-                        << exit(FatalIOError);
-                }
-                continue;
-            }
-            ids.append(patchi);
-        }
-        if (ids.empty())
-        {
-            wordList groups(pbm.groupPatchIDs().sortedToc());
-            FatalIOErrorInFunction(d)
-                << "rbfQuaternion: unknown patch '" << sel.c_str() << "' in '"
-                << keyword << "' (no patch, patch group or, for a quoted"
-                << " regular expression, matching patch)." << nl
-                << "Valid patches: " << flatOutput(userPatchNames(pbm)) << nl
-                << "Patch groups: " << flatOutput(groups) << nl
-                << exit(FatalIOError);
-        }
-        return ids;
-    };
-
     DynamicList<label> moving;
     DynamicList<label> fromSelector;
     forAll(movingSelectors, seli)
@@ -280,48 +285,57 @@ void Foam::rbfQuaternionMotionSolver::readPatches()
     }
     movingPatchIDs_.transfer(moving);
 
-    wordList movingNames(movingPatchIDs_.size());
     patchMotions_.clear();
     patchMotions_.setSize(movingPatchIDs_.size());
     forAll(movingPatchIDs_, m)
     {
-        movingNames[m] = pbm[movingPatchIDs_[m]].name();
         const dictionary* pdPtr = selectorMotions[fromSelector[m]];
-        if (!pdPtr)
+        if (pdPtr)
         {
-            continue;
-        }
-        const dictionary& pd = *pdPtr;
-        if (pd.found("solidBodyMotionFunction"))
-        {
-            patchMotions_.set
-            (
-                m,
-                solidBodyMotionFunction::New(pd, mesh().time())
-            );
-        }
-        else if (!pd.empty())
-        {
-            FatalIOErrorInFunction(pd)
-                << "rbfQuaternion: the motion of moving patch '"
-                << movingNames[m] << "' has no 'solidBodyMotionFunction'."
-                << nl << "Give one (e.g. rotatingMotion, linearMotion,"
-                << " multiMotion, tabulated6DoFMotion), or leave the"
-                << " dictionary empty to take the motion from"
-                << " 0/pointDisplacement." << nl
-                << exit(FatalIOError);
+            readPatchMotion(m, *pdPtr);
         }
     }
+}
 
+
+void Foam::rbfQuaternionMotionSolver::readPatchMotion
+(
+    const label m,
+    const dictionary& pd
+)
+{
+    const word& name = mesh().boundaryMesh()[movingPatchIDs_[m]].name();
+    if (pd.found("solidBodyMotionFunction"))
+    {
+        patchMotions_.set(m, solidBodyMotionFunction::New(pd, mesh().time()));
+    }
+    else if (!pd.empty())
+    {
+        FatalIOErrorInFunction(pd)
+            << "rbfQuaternion: the motion of moving patch '"
+            << name << "' has no 'solidBodyMotionFunction'."
+            << nl << "Give one (e.g. rotatingMotion, linearMotion,"
+            << " multiMotion, tabulated6DoFMotion), or leave the"
+            << " dictionary empty to take the motion from"
+            << " 0/pointDisplacement." << nl
+            << exit(FatalIOError);
+    }
+}
+
+
+void Foam::rbfQuaternionMotionSolver::checkMovingConditions() const
+{
     // A motion from pointDisplacement needs a condition that sets values
+    const polyBoundaryMesh& pbm = mesh().boundaryMesh();
     forAll(movingPatchIDs_, m)
     {
         const pointPatchVectorField& ppf =
             pointDisplacement_.boundaryField()[movingPatchIDs_[m]];
         if (!patchMotions_.set(m) && !isA<valuePointPatchVectorField>(ppf))
         {
-            FatalIOErrorInFunction(d)
-                << "rbfQuaternion: moving patch '" << movingNames[m]
+            FatalIOErrorInFunction(coeffDict())
+                << "rbfQuaternion: moving patch '"
+                << pbm[movingPatchIDs_[m]].name()
                 << "' has no motion in 'movingPatches' and its condition in "
                 << pointDisplacement_.name() << " is '" << ppf.type()
                 << "', which sets no displacement." << nl
@@ -332,31 +346,20 @@ void Foam::rbfQuaternionMotionSolver::readPatches()
                 << exit(FatalIOError);
         }
     }
+}
 
-    // Static patches hold their points fixed: a sliding condition there
-    // would be silently ignored
-    auto checkNotSliding = [&](const label patchi)
-    {
-        const word& t = pointDisplacement_.boundaryField()[patchi].type();
-        if (t == "slip" || t == "fixedNormalSlip")
-        {
-            FatalIOErrorInFunction(d)
-                << "rbfQuaternion: static patch '" << pbm[patchi].name()
-                << "' has the sliding condition " << t << " in "
-                << pointDisplacement_.name() << ", which this solver does"
-                << " not follow: the points of static patches stay fixed."
-                << nl << "Make the patch a symmetryPlane or symmetry patch"
-                << " (its points then slide in its plane), or give it a"
-                << " fixedValue condition." << nl << exit(FatalIOError);
-        }
-    };
+
+void Foam::rbfQuaternionMotionSolver::readStaticPatches()
+{
+    const dictionary& d = coeffDict();
+    const polyBoundaryMesh& pbm = mesh().boundaryMesh();
 
     // Static patches: given, or every other non-constraint patch
+    DynamicList<label> ids;
     if (d.found("staticPatches"))
     {
         // A moving patch named here is an error; one that a group or a
         // pattern takes in stays moving
-        DynamicList<label> ids;
         for (const wordRe& sel : d.get<List<wordRe>>("staticPatches"))
         {
             for (const label patchi : selectPatches(sel, "staticPatches"))
@@ -377,11 +380,9 @@ void Foam::rbfQuaternionMotionSolver::readPatches()
                 }
             }
         }
-        staticPatchIDs_.transfer(ids);
     }
     else
     {
-        DynamicList<label> ids;
         forAll(pbm, patchi)
         {
             const polyPatch& pp = pbm[patchi];
@@ -395,14 +396,42 @@ void Foam::rbfQuaternionMotionSolver::readPatches()
                 ids.append(patchi);
             }
         }
-        staticPatchIDs_.transfer(ids);
     }
+    staticPatchIDs_.transfer(ids);
+
+    // Static patches hold their points fixed: a sliding condition there
+    // would be silently ignored
     for (const label patchi : staticPatchIDs_)
     {
-        checkNotSliding(patchi);
+        const word& t = pointDisplacement_.boundaryField()[patchi].type();
+        if (t == "slip" || t == "fixedNormalSlip")
+        {
+            FatalIOErrorInFunction(d)
+                << "rbfQuaternion: static patch '" << pbm[patchi].name()
+                << "' has the sliding condition " << t << " in "
+                << pointDisplacement_.name() << ", which this solver does"
+                << " not follow: the points of static patches stay fixed."
+                << nl << "Make the patch a symmetryPlane or symmetry patch"
+                << " (its points then slide in its plane), or give it a"
+                << " fixedValue condition." << nl << exit(FatalIOError);
+        }
     }
+}
+
+
+void Foam::rbfQuaternionMotionSolver::readPatches()
+{
+    readMovingPatches();
+    checkMovingConditions();
+    readStaticPatches();
 
     // What the names, groups and patterns selected
+    const polyBoundaryMesh& pbm = mesh().boundaryMesh();
+    wordList movingNames(movingPatchIDs_.size());
+    forAll(movingPatchIDs_, i)
+    {
+        movingNames[i] = pbm[movingPatchIDs_[i]].name();
+    }
     wordList staticNames(staticPatchIDs_.size());
     forAll(staticPatchIDs_, i)
     {
@@ -410,192 +439,6 @@ void Foam::rbfQuaternionMotionSolver::readPatches()
     }
     Info<< "rbfQuaternion: moving patches " << flatOutput(movingNames)
         << ", static patches " << flatOutput(staticNames) << endl;
-}
-
-
-rbfq::MeshMotion::Settings
-Foam::rbfQuaternionMotionSolver::readSettings() const
-{
-    const dictionary& d = coeffDict();
-    rbfq::MeshMotion::Settings s;
-
-    try
-    {
-        s.method = d.getOrDefault<word>("method", "hybrid");
-        if (!rbfq::MotionMethod::MethodRegistry::found(s.method))
-        {
-            throw rbfq::InputError
-            (
-                "method",
-                "Unknown method '" + s.method + "'",
-                rbfq::MeshMotion::methodNames()
-            );
-        }
-        const bool rigid = (s.method == "rigidMotionRbf");
-
-        // Kernel and the parameter it takes
-        s.kernel = d.get<word>("kernel");
-        if (!rbfq::Kernel::registry::found(s.kernel))
-        {
-            throw rbfq::InputError
-            (
-                "kernel",
-                "Unknown kernel '" + s.kernel + "'",
-                rbfq::Kernel::names()
-            );
-        }
-        const std::string needed = rbfq::Kernel::requiredParameter(s.kernel);
-        const char* params[] = {"supportRadius", "shapeParameter"};
-        for (const char* p : params)
-        {
-            if (needed == p)
-            {
-                const scalar v = d.get<scalar>(p);
-                if (needed == "supportRadius")
-                {
-                    s.kernelParameters.supportRadius = v;
-                }
-                else
-                {
-                    s.kernelParameters.shapeParameter = v;
-                }
-            }
-            else if (d.found(p))
-            {
-                throw rbfq::InputError
-                (
-                    p,
-                    "kernel " + s.kernel + " does not take '" + p + "'"
-                  + (
-                        needed.empty()
-                      ? std::string(": it has no parameter")
-                      : ": it takes '" + needed + "'"
-                    )
-                );
-            }
-        }
-
-        // Polynomial and solver
-        std::unique_ptr<rbfq::Kernel> probe
-        (
-            rbfq::Kernel::New(s.kernel, s.kernelParameters)
-        );
-        // rigidMotionRbf: with the polynomial a motion common to every
-        // centre is reproduced exactly (a rigid whole-domain motion)
-        s.rbf.polynomial = d.getOrDefault<bool>
-        (
-            "polynomial",
-            probe->conditionallyPositiveDefinite() || rigid
-        );
-        if (emptyDir_ >= 0)
-        {
-            s.rbf.polynomialDirections[emptyDir_] = false;
-        }
-
-        s.rbf.solver = rbfq::RbfOptions::solverFromName
-        (
-            d.getOrDefault<word>("solver", "automatic")
-        );
-
-        s.rbf.regularization = d.getOrDefault<scalar>("regularization", 0);
-        if (s.rbf.regularization < 0)
-        {
-            throw rbfq::InputError
-            (
-                "regularization", "regularization must be >= 0"
-            );
-        }
-        s.rbf.maxConditionNumber =
-            d.getOrDefault<scalar>("maxConditionNumber", 1e12);
-        if (s.rbf.maxConditionNumber <= 1)
-        {
-            throw rbfq::InputError
-            (
-                "maxConditionNumber", "maxConditionNumber must be > 1"
-            );
-        }
-
-        s.rbf.evaluationCacheMiB = d.getOrDefault<scalar>
-        (
-            "evaluationCache", s.rbf.evaluationCacheMiB
-        );
-        if (!(s.rbf.evaluationCacheMiB >= 0))
-        {
-            throw rbfq::InputError
-            (
-                "evaluationCache",
-                "evaluationCache (MiB) must be >= 0 (0: never store)"
-            );
-        }
-
-        // Data reduction (the radius's default needs the patches: setUp)
-        s.reduction.mode = rbfq::ReductionOptions::modeFromName
-        (
-            d.getOrDefault<word>("reduction", "auto")
-        );
-        s.reduction.tolerance =
-            d.getOrDefault<scalar>("reductionTolerance", 1e-3);
-        s.reduction.reselectTolerance =
-            d.getOrDefault<scalar>("reselectTolerance", 1e-2);
-        s.reduction.minCentres = d.getOrDefault<label>("minCentres", 32);
-        s.reduction.maxCentres = d.getOrDefault<label>("maxCentres", 4000);
-        s.reduction.correctionRadius =
-            d.getOrDefault<scalar>("correctionRadius", 0);
-        if (d.found("correctionRadius") && !(s.reduction.correctionRadius > 0))
-        {
-            throw rbfq::InputError
-            (
-                "correctionRadius", "correctionRadius must be > 0"
-            );
-        }
-        s.reduction.correctionNeighbours =
-            d.getOrDefault<label>("correctionNeighbours", 8);
-        s.reduction.check();
-
-        // rigidMotionRbf: the rotations' taper (negative: the default,
-        // set from the moving patches' extent at set-up)
-        s.rotationTaper = d.getOrDefault<scalar>("rotationTaper", -1);
-        if (d.found("rotationTaper") && !(s.rotationTaper >= 0))
-        {
-            throw rbfq::InputError
-            (
-                "rotationTaper",
-                "rotationTaper must be >= 0 (a length; 0: no taper)"
-            );
-        }
-
-        // Hybrid weighting
-        s.weight = d.getOrDefault<word>("weight", "Gaussian");
-        s.weightParameters.shapeParameter =
-            d.getOrDefault<scalar>("weightShapeParameter", 1);
-        s.hybridBlend = d.getOrDefault<word>("hybridBlend", "gapAware");
-        if (s.method == "hybrid")
-        {
-            // Validates the name and the shape parameter
-            rbfq::Weight::New(s.weight, s.weightParameters);
-
-            const std::vector<std::string> blends({"gapAware", "thesis"});
-            if
-            (
-                std::find(blends.begin(), blends.end(), s.hybridBlend)
-             == blends.end()
-            )
-            {
-                throw rbfq::InputError
-                (
-                    "hybridBlend",
-                    "Unknown hybridBlend '" + s.hybridBlend + "'",
-                    blends
-                );
-            }
-        }
-    }
-    catch (const rbfq::InputError& err)
-    {
-        fatalInput(d, err);
-    }
-
-    return s;
 }
 
 // ************************************************************************* //

@@ -15,17 +15,19 @@ Description
     centre and the cell centre (the means of their points) as corners; a
     cell's quality is the smallest size-shape ratio of its tetrahedra's
     maps from the reference (rbfq::ShapeOptimiser::quality: 1 for the
-    reference cell, turned; negative when inverted).  The points that move are the solver's free points
+    reference cell, turned; negative when inverted).  The points that move
+    are the solver's free points
     whose every cell is in the repaired region: the points of moving and
     static patches keep their motion exactly, the cells outside the region
     keep their shape bit for bit.  In 2D the front and back points of a
     column move together and in the plane; points of symmetry patches
     slide in their planes.
 
-    Parallel: the region's cells are gathered on the master, their points
-    identified by their reference coordinates and ordered by them, the
-    tetrahedra ordered by their points: the problem and so the result do
-    not depend on the decomposition (a decomposition gives the serial
+    Parallel: the region's cells are gathered on the master, which
+    assembles the problem (rbfq::RepairProblem: the points identified by
+    their reference coordinates and ordered by them, the tetrahedra ordered
+    by their points): the problem and so the result do not depend on the
+    decomposition (a decomposition gives the serial
     points bitwise).  The region is small (a few rings around the bad
     cells); more than maxCells cells are not gathered (a warning).
 
@@ -34,31 +36,13 @@ Description
 #include "rbfQuaternionMotionSolver.H"
 #include "rbfqFoamConvert.H"
 #include "rbfqFoamMessages.H"
-#include "ShapeOptimiser.H"
+#include "RepairProblem.H"
 #include "syncTools.H"
 #include "clockTime.H"
 #include "IPstream.H"
 #include "OPstream.H"
 
-#include <algorithm>
-#include <array>
-#include <map>
-#include <set>
 #include <vector>
-
-// * * * * * * * * * * * * * * Local Definitions * * * * * * * * * * * * * //
-
-namespace
-{
-
-typedef std::array<Foam::scalar, 3> Key;
-
-//- Per node of the region: 3 reference, 3 current, 3 key of its variable,
-//  9 projection, 1 free flag
-const int nodeWidth = 19;
-
-} // End anonymous namespace
-
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -126,20 +110,20 @@ Foam::scalarField Foam::rbfQuaternionMotionSolver::cellShapeQualities
 }
 
 
-void Foam::rbfQuaternionMotionSolver::repairShapes(vectorField& disp)
+bool Foam::rbfQuaternionMotionSolver::markRepairRegion
+(
+    const scalarField& q,
+    boolList& regionCell,
+    label& nBad,
+    label& nRegion
+) const
 {
-    const clockTime timer;
-    const pointField& ref = points0();
-    const pointField newPoints(ref + disp);
-    const label nPoints = mesh().nPoints();
-    const faceList& faces = mesh().faces();
-    const cellList& cells = mesh().cells();
     const labelListList& cellPts = mesh().cellPoints();
 
     // Cells below minQuality
-    const scalarField q(cellShapeQualities(newPoints));
-    boolList regionCell(mesh().nCells(), false);
-    label nBad = 0;
+    regionCell.setSize(mesh().nCells());
+    regionCell = false;
+    nBad = 0;
     scalar worst = GREAT;
     forAll(q, celli)
     {
@@ -154,12 +138,12 @@ void Foam::rbfQuaternionMotionSolver::repairShapes(vectorField& disp)
     reduce(worst, minOp<scalar>());
     if (!nBad)
     {
-        return;
+        return false;
     }
 
     // layers rings of cells around them (through shared points, across
     // processors)
-    boolList pointMark(nPoints, false);
+    boolList pointMark(mesh().nPoints(), false);
     for (label layer = 0; layer <= shapeRepair_.layers; ++layer)
     {
         forAll(regionCell, celli)
@@ -186,7 +170,7 @@ void Foam::rbfQuaternionMotionSolver::repairShapes(vectorField& disp)
             }
         }
     }
-    label nRegion = 0;
+    nRegion = 0;
     forAll(regionCell, celli)
     {
         nRegion += regionCell[celli];
@@ -200,12 +184,21 @@ void Foam::rbfQuaternionMotionSolver::repairShapes(vectorField& disp)
             << shapeRepair_.minQuality << " (worst " << sig(worst).c_str()
             << "); their region of " << nRegion << " cells exceeds maxCells "
             << shapeRepair_.maxCells << ": not repaired." << endl;
-        return;
+        return false;
     }
+    return true;
+}
 
+
+Foam::boolList Foam::rbfQuaternionMotionSolver::repairBlockedPoints
+(
+    const boolList& regionCell
+) const
+{
     // A point may move if the solver moves it and every cell around it (on
     // every processor) is in the region
-    boolList blocked(nPoints, true);
+    const labelListList& cellPts = mesh().cellPoints();
+    boolList blocked(mesh().nPoints(), true);
     forAll(freePoints_, i)
     {
         blocked[freePoints_[i]] = false;
@@ -218,21 +211,27 @@ void Foam::rbfQuaternionMotionSolver::repairShapes(vectorField& disp)
         }
     }
     syncTools::syncPointList(mesh(), blocked, orEqOp<bool>(), true);
+    return blocked;
+}
 
-    labelList slideIndex(nPoints, -1);
-    forAll(slidingPoints_, k)
-    {
-        slideIndex[slidingPoints_[k]] = k;
-    }
-    tensor planeProjection(I);
-    if (emptyDir_ >= 0)
-    {
-        planeProjection[4*emptyDir_] = 0;
-    }
 
-    // This processor's part: the region's points and cells
-    labelList nodeOf(nPoints, -1);
-    DynamicList<label> nodePoints;
+void Foam::rbfQuaternionMotionSolver::packRepairRegion
+(
+    const boolList& regionCell,
+    const boolList& blocked,
+    const pointField& newPoints,
+    DynamicList<label>& nodePoints,
+    scalarField& nodeData,
+    labelList& cellCodes
+) const
+{
+    const pointField& ref = points0();
+    const faceList& faces = mesh().faces();
+    const cellList& cells = mesh().cells();
+    const labelListList& cellPts = mesh().cellPoints();
+
+    // The region's points and cells (rbfq::RepairProblem's cell codes)
+    labelList nodeOf(mesh().nPoints(), -1);
     DynamicList<label> cellCode;
     forAll(regionCell, celli)
     {
@@ -264,210 +263,100 @@ void Foam::rbfQuaternionMotionSolver::repairShapes(vectorField& disp)
             }
         }
     }
-    scalarField nodeData(nodeWidth*nodePoints.size());
-    forAll(nodePoints, n)
+    cellCodes.transfer(cellCode);
+
+    // Their nodes: positions, the key of their variable (2D: the column's
+    // position in the plane), the projection of their moves
+    labelList slideIndex(mesh().nPoints(), -1);
+    forAll(slidingPoints_, k)
     {
-        const label p = nodePoints[n];
-        scalar* d = &nodeData[nodeWidth*n];
-        const point var(project(ref[p]));
+        slideIndex[slidingPoints_[k]] = k;
+    }
+    tensor planeProjection(I);
+    if (emptyDir_ >= 0)
+    {
+        planeProjection[4*emptyDir_] = 0;
+    }
+    std::vector<double> data;
+    data.reserve(rbfq::RepairProblem::nodeWidth*nodePoints.size());
+    for (const label p : nodePoints)
+    {
         tensor P(planeProjection);
         if (slideIndex[p] >= 0)
         {
             P = slidingProjections_[slideIndex[p]] & planeProjection;
         }
-        for (direction k = 0; k < 3; ++k)
-        {
-            d[k] = ref[p][k];
-            d[3 + k] = newPoints[p][k];
-            d[6 + k] = var[k];
-        }
+        Eigen::Matrix3d Pm;
         for (direction k = 0; k < 9; ++k)
         {
-            d[9 + k] = P[k];
+            Pm(k/3, k%3) = P[k];
         }
-        d[18] = blocked[p] ? 0 : 1;
+        rbfq::RepairProblem::appendNode
+        (
+            data,
+            rbfqConvert::toVec3(ref[p]),
+            rbfqConvert::toVec3(newPoints[p]),
+            rbfqConvert::toVec3(project(ref[p])),
+            Pm,
+            !blocked[p]
+        );
     }
+    nodeData.setSize(label(data.size()));
+    std::copy(data.begin(), data.end(), nodeData.begin());
+}
 
+
+Foam::pointField Foam::rbfQuaternionMotionSolver::solveRepair
+(
+    scalarField& nodeData,
+    labelList& cellCodes,
+    rbfq::ShapeOptimiser::Result& outcome,
+    label& nMoving
+) const
+{
     const label nProcs = Pstream::nProcs();
     List<scalarField> allNodes(nProcs);
     List<labelList> allCells(nProcs);
     allNodes[Pstream::myProcNo()].transfer(nodeData);
-    allCells[Pstream::myProcNo()].transfer(cellCode);
+    allCells[Pstream::myProcNo()].transfer(cellCodes);
     Pstream::gatherList(allNodes);
     Pstream::gatherList(allCells);
 
-    // The master builds the problem in an order of the reference
+    // The master assembles the problem in an order of the reference
     // coordinates alone, optimises, and sends each processor its points
-    List<pointField> result(nProcs);
-    rbfq::ShapeOptimiser::Result outcome;
-    label nMoving = 0;
+    pointField mine;
+    nMoving = 0;
     if (Pstream::master())
     {
-        std::map<Key, int> canon;
+        std::vector<std::vector<double>> nodes(nProcs);
+        std::vector<std::vector<int>> codes(nProcs);
         for (label proc = 0; proc < nProcs; ++proc)
         {
-            const scalarField& nd = allNodes[proc];
-            for (label n = 0; n < nd.size()/nodeWidth; ++n)
-            {
-                const scalar* d = &nd[nodeWidth*n];
-                canon.emplace(Key{{d[0], d[1], d[2]}}, 0);
-            }
+            nodes[proc].assign(allNodes[proc].begin(), allNodes[proc].end());
+            codes[proc].assign(allCells[proc].begin(), allCells[proc].end());
         }
-        int index = 0;
-        for (auto& kv : canon)
-        {
-            kv.second = index++;
-        }
-        const int nNodes = index;
-        rbfq::PointArray refNodes(nNodes, 3), curNodes(nNodes, 3);
-        std::vector<char> isFree(nNodes, 1);
-        std::vector<Key> varKey(nNodes);
-        std::vector<Eigen::Matrix3d> nodeProjection(nNodes);
-        List<labelList> procCanon(nProcs);
-        for (label proc = 0; proc < nProcs; ++proc)
-        {
-            const scalarField& nd = allNodes[proc];
-            procCanon[proc].setSize(nd.size()/nodeWidth);
-            forAll(procCanon[proc], n)
-            {
-                const scalar* d = &nd[nodeWidth*n];
-                const int c = canon[Key{{d[0], d[1], d[2]}}];
-                procCanon[proc][n] = c;
-                for (int k = 0; k < 3; ++k)
-                {
-                    refNodes(c, k) = d[k];
-                    curNodes(c, k) = d[3 + k];
-                }
-                varKey[c] = Key{{d[6], d[7], d[8]}};
-                for (int r = 0; r < 3; ++r)
-                {
-                    for (int s = 0; s < 3; ++s)
-                    {
-                        nodeProjection[c](r, s) = d[9 + 3*r + s];
-                    }
-                }
-                isFree[c] = isFree[c] && d[18] > 0.5;
-            }
-        }
+        rbfq::RepairProblem problem(nodes, codes);
+        nMoving = problem.nFree();
 
-        // Variables: one per variable key of the free nodes, in key order
-        std::map<Key, int> varIndex;
-        for (int c = 0; c < nNodes; ++c)
-        {
-            if (isFree[c])
-            {
-                varIndex.emplace(varKey[c], 0);
-            }
-        }
-        std::vector<Eigen::Matrix3d> projection;
-        for (auto& kv : varIndex)
-        {
-            kv.second = static_cast<int>(projection.size());
-            projection.push_back(Eigen::Matrix3d::Identity());
-        }
-        std::vector<int> variableOfNode(nNodes, -1);
-        for (int c = 0; c < nNodes; ++c)
-        {
-            if (isFree[c])
-            {
-                variableOfNode[c] = varIndex[varKey[c]];
-                projection[variableOfNode[c]] = nodeProjection[c];
-                ++nMoving;
-            }
-        }
-
-        // Tetrahedra (a, b, face centre, cell centre) with corners as
-        // sorted node lists and a < b: the same whichever way a processor
-        // stores the face (a face is reversed on one side of a processor
-        // boundary).  The order of a tetrahedron's corners does not change
-        // its map from the reference, only the rounding
-        typedef std::vector<int> Corner;
-        std::vector<std::array<Corner, 4>> tetCorners;
-        for (label proc = 0; proc < nProcs; ++proc)
-        {
-            const labelList& code = allCells[proc];
-            const labelList& pc = procCanon[proc];
-            label i = 0;
-            while (i < code.size())
-            {
-                Corner cc;
-                const label nCp = code[i++];
-                for (label k = 0; k < nCp; ++k)
-                {
-                    cc.push_back(pc[code[i++]]);
-                }
-                std::sort(cc.begin(), cc.end());
-                const label nFaces = code[i++];
-                for (label fi = 0; fi < nFaces; ++fi)
-                {
-                    const label nFp = code[i++];
-                    Corner fp;
-                    for (label k = 0; k < nFp; ++k)
-                    {
-                        fp.push_back(pc[code[i + k]]);
-                    }
-                    Corner fc(fp);
-                    std::sort(fc.begin(), fc.end());
-                    for (label k = 0; k < nFp; ++k)
-                    {
-                        const int a = fp[k], b = fp[(k + 1) % nFp];
-                        tetCorners.push_back
-                        ({{
-                            {std::min(a, b)}, {std::max(a, b)}, fc, cc
-                        }});
-                    }
-                    i += nFp;
-                }
-            }
-        }
-        std::set<Corner> cornerSet;
-        for (const auto& t : tetCorners)
-        {
-            cornerSet.insert(t.begin(), t.end());
-        }
-        std::map<Corner, int> cornerIndex;
-        std::vector<std::vector<int>> vertices;
-        for (const Corner& c : cornerSet)
-        {
-            cornerIndex.emplace(c, static_cast<int>(vertices.size()));
-            vertices.push_back(c);
-        }
-        std::vector<rbfq::ShapeOptimiser::Tet> tets;
-        tets.reserve(tetCorners.size());
-        for (const auto& t : tetCorners)
-        {
-            tets.push_back
-            ({{
-                cornerIndex[t[0]], cornerIndex[t[1]],
-                cornerIndex[t[2]], cornerIndex[t[3]]
-            }});
-        }
-        std::sort(tets.begin(), tets.end());
-
-        const rbfq::ShapeOptimiser optimiser(refNodes, vertices, tets);
         rbfq::ShapeOptimiser::Settings settings;
         settings.maxIterations = shapeRepair_.maxIterations;
-        outcome = optimiser.optimise
-        (
-            curNodes, variableOfNode, projection, settings
-        );
+        outcome = problem.optimise(settings);
 
         for (label proc = 0; proc < nProcs; ++proc)
         {
-            const labelList& pc = procCanon[proc];
-            result[proc].setSize(pc.size());
-            forAll(pc, n)
+            const tmp<pointField> tresult
+            (
+                rbfqConvert::toField(problem.piecePositions(proc))
+            );
+            if (proc == Pstream::masterNo())
             {
-                result[proc][n] = point
-                (
-                    curNodes(pc[n], 0), curNodes(pc[n], 1), curNodes(pc[n], 2)
-                );
+                mine = tresult();
             }
-        }
-        for (label proc = 1; proc < nProcs; ++proc)
-        {
-            OPstream toProc(Pstream::commsTypes::scheduled, proc);
-            toProc << result[proc];
+            else
+            {
+                OPstream toProc(Pstream::commsTypes::scheduled, proc);
+                toProc << tresult();
+            }
         }
     }
     else
@@ -476,10 +365,39 @@ void Foam::rbfQuaternionMotionSolver::repairShapes(vectorField& disp)
         (
             Pstream::commsTypes::scheduled, Pstream::masterNo()
         );
-        fromMaster >> result[Pstream::myProcNo()];
+        fromMaster >> mine;
     }
+    return mine;
+}
 
-    const pointField& mine = result[Pstream::myProcNo()];
+
+void Foam::rbfQuaternionMotionSolver::repairShapes(vectorField& disp)
+{
+    const clockTime timer;
+    const pointField& ref = points0();
+    const pointField newPoints(ref + disp);
+
+    boolList regionCell;
+    label nBad = 0;
+    label nRegion = 0;
+    if (!markRepairRegion(cellShapeQualities(newPoints), regionCell, nBad, nRegion))
+    {
+        return;
+    }
+    const boolList blocked(repairBlockedPoints(regionCell));
+
+    DynamicList<label> nodePoints;
+    scalarField nodeData;
+    labelList cellCodes;
+    packRepairRegion
+    (
+        regionCell, blocked, newPoints, nodePoints, nodeData, cellCodes
+    );
+
+    rbfq::ShapeOptimiser::Result outcome;
+    label nMoving = 0;
+    const pointField mine(solveRepair(nodeData, cellCodes, outcome, nMoving));
+
     forAll(nodePoints, n)
     {
         const label p = nodePoints[n];
@@ -503,6 +421,5 @@ void Foam::rbfQuaternionMotionSolver::repairShapes(vectorField& disp)
         << outcome.iterations << " iterations, "
         << sig(timer.elapsedTime()).c_str() << " s" << endl;
 }
-
 
 // ************************************************************************* //

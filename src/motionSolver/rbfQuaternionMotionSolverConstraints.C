@@ -1,0 +1,186 @@
+/*---------------------------------------------------------------------------*\
+  rbfQuaternion: RBF/quaternion mesh motion for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    GNU General Public License version 3 or later.
+
+Description
+    Boundary constraints: the patches this solver refuses (wedge, cyclic and
+    other coupled patches), the free points of symmetryPlane and symmetry
+    patches that slide in their planes (their projections), and the
+    symmetry plane the centres are mirrored across.  Further constraints
+    on the boundary (wedges, slip patches) belong here.
+
+\*---------------------------------------------------------------------------*/
+
+#include "rbfQuaternionMotionSolver.H"
+#include "rbfqFoamConvert.H"
+#include "wedgePolyPatch.H"
+#include "symmetryPlanePolyPatch.H"
+#include "symmetryPolyPatch.H"
+#include "coupledPolyPatch.H"
+#include "processorPolyPatch.H"
+#include "PatchTools.H"
+
+#include <map>
+#include <vector>
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::rbfQuaternionMotionSolver::checkConstraintPatches() const
+{
+    // Patches whose points this solver cannot move consistently
+    for (const polyPatch& pp : mesh().boundaryMesh())
+    {
+        if (isA<wedgePolyPatch>(pp))
+        {
+            FatalErrorInFunction
+                << "rbfQuaternion: patch '" << pp.name() << "' is a wedge:"
+                << " axisymmetric (wedge) meshes are not supported (their"
+                << " points would have to turn with the wedge, not stay in"
+                << " a plane)." << nl
+                << "Use a 3D mesh, or a one-cell-thick 2D mesh with empty"
+                << " front and back." << nl << exit(FatalError);
+        }
+        if (isA<coupledPolyPatch>(pp) && !isA<processorPolyPatch>(pp))
+        {
+            FatalErrorInFunction
+                << "rbfQuaternion: patch '" << pp.name() << "' is of coupled"
+                << " type " << pp.type() << ": cyclic and other coupled"
+                << " patches are not supported (the points of their two"
+                << " sides would move differently)." << nl
+                << "Make its points a static patch, or use another motion"
+                << " solver for this mesh." << nl << exit(FatalError);
+        }
+    }
+}
+
+
+void Foam::rbfQuaternionMotionSolver::findSlidingPoints
+(
+    const boolList& onBoundary
+)
+{
+    const polyBoundaryMesh& pbm = mesh().boundaryMesh();
+
+    // Free points on symmetry patches: the normals of the planes they must
+    // stay in
+    std::map<label, std::vector<vector>> normals;
+    forAll(pbm, patchi)
+    {
+        const polyPatch& pp = pbm[patchi];
+        const bool plane = isA<symmetryPlanePolyPatch>(pp);
+        if (!plane && !isA<symmetryPolyPatch>(pp))
+        {
+            continue;
+        }
+        const labelList& mp = pp.meshPoints();
+        // Parallel-consistent point normals (for symmetryPlane the plane's)
+        const tmp<pointField> tn
+        (
+            plane
+          ? tmp<pointField>
+            (
+                new pointField
+                (
+                    mp.size(), refCast<const symmetryPlanePolyPatch>(pp).n()
+                )
+            )
+          : PatchTools::pointNormals(mesh(), pp)
+        );
+        forAll(mp, i)
+        {
+            if (!onBoundary[mp[i]])
+            {
+                normals[mp[i]].push_back(tn()[i]/max(mag(tn()[i]), VSMALL));
+            }
+        }
+    }
+
+    slidingPoints_.setSize(label(normals.size()));
+    slidingProjections_.setSize(label(normals.size()));
+    label k = 0;
+    for (const auto& pn : normals)
+    {
+        // Independent normals (Gram-Schmidt)
+        std::vector<vector> basis;
+        for (const vector& n : pn.second)
+        {
+            vector r(n);
+            for (const vector& b : basis)
+            {
+                r -= (r & b)*b;
+            }
+            if (mag(r) > 1e-3)
+            {
+                basis.push_back(r/mag(r));
+            }
+        }
+        tensor P(tensor::I);
+        for (const vector& b : basis)
+        {
+            P -= b*b;
+        }
+        slidingPoints_[k] = pn.first;
+        slidingProjections_[k] = P;
+        ++k;
+    }
+
+    if (returnReduce(slidingPoints_.size(), sumOp<label>()))
+    {
+        Info<< "rbfQuaternion: "
+            << returnReduce(slidingPoints_.size(), sumOp<label>())
+            << " points of symmetry patches slide in their planes" << endl;
+    }
+}
+
+
+void Foam::rbfQuaternionMotionSolver::findMirrorPlane()
+{
+    const polyBoundaryMesh& pbm = mesh().boundaryMesh();
+    vector normal(Zero);
+    point origin(Zero);
+
+    label nPlanes = 0;
+    forAll(pbm, patchi)
+    {
+        const polyPatch& pp = pbm[patchi];
+        if (!isA<symmetryPlanePolyPatch>(pp))
+        {
+            continue;
+        }
+        // The plane from the processors that have faces of it
+        const label nFaces = returnReduce(pp.size(), sumOp<label>());
+        if (nFaces == 0)
+        {
+            continue;
+        }
+        ++nPlanes;
+        vector n
+        (
+            pp.size() ? refCast<const symmetryPlanePolyPatch>(pp).n() : Zero
+        );
+        reduce(n, maxMagSqrOp<vector>());
+        vector sumX(pp.size() ? sum(pp.localPoints()) : Zero);
+        label nX = pp.nPoints();
+        reduce(sumX, sumOp<vector>());
+        reduce(nX, sumOp<label>());
+        normal = n/mag(n);
+        origin = sumX/max(nX, label(1));
+    }
+    if (nPlanes > 1)
+    {
+        // Mirroring across several planes would need every combination of
+        // images: the points of each plane are only kept in it
+        normal = Zero;
+        Info<< "rbfQuaternion: " << nPlanes << " symmetryPlane patches: the"
+            << " centres are not mirrored (only with one); the points of"
+            << " each plane slide in it" << endl;
+    }
+    mirror_ = rbfq::MirrorPlane
+    (
+        rbfqConvert::toVec3(normal), rbfqConvert::toVec3(origin)
+    );
+}
+
+// ************************************************************************* //
