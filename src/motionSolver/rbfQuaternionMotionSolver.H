@@ -468,9 +468,6 @@ class rbfQuaternionMotionSolver
             //- Read the data reduction's keywords into s
             void readReduction(rbfq::MeshMotion::Settings& s) const;
 
-            //- Read the method's own keywords into s
-            void readMethodKeywords(rbfq::MeshMotion::Settings& s) const;
-
         // Set-up (rbfQuaternionMotionSolverSetUp.C)
 
             //- Gather the patches, build centres and the core's set-up

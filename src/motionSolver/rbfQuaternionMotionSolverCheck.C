@@ -381,16 +381,7 @@ void Foam::rbfQuaternionMotionSolver::checkMovedMesh
             << "rbfQuaternion: " << what.str().c_str() << "." << nl
             << "The mesh has not been moved.  This boundary motion is"
             << " beyond what these settings can follow: try "
-            << (
-                   motion_->settings().method == "rigidMotionRbf"
-                 ? "a larger supportRadius (a wider blend of the bodies'"
-                   " rotations), a smoother kernel (e.g. WendlandC2) or"
-                   " finer cells where the bodies' rotations differ"
-                 : "method rigidMotionRbf (large rotations, several"
-                   " bodies), a larger supportRadius or a smoother kernel"
-                   " (e.g. WendlandC2)"
-               )
-            << "." << nl
+            << motion_->method().remedies().c_str() << "." << nl
             << "(checkMotion stop; 'warn' reports and goes on.)" << nl
             << exit(FatalError);
     }

@@ -20,22 +20,22 @@ Description
 
 void Foam::rbfQuaternionMotionSolver::checkKeywords() const
 {
+    // The general keywords, and those the registered methods declare
     static const char* known[] =
     {
         "movingPatches", "staticPatches", "method", "kernel",
         "shapeParameter", "supportRadius", "polynomial", "solver",
-        "regularization", "maxConditionNumber", "weight",
-        "weightShapeParameter", "hybridBlend", "checkMotion",
+        "regularization", "maxConditionNumber", "checkMotion",
         "reduction", "reductionTolerance", "reselectTolerance",
         "minCentres", "maxCentres", "correctionRadius",
-        "correctionNeighbours", "rotationTaper", "evaluationCache",
-        "shapeRepair"
+        "correctionNeighbours", "evaluationCache", "shapeRepair"
     };
     wordList valid;
     for (const char* k : known)
     {
         valid.append(word(k));
     }
+    valid.append(toWordList(rbfq::MotionMethod::allKeywordNames()));
 
     const dictionary& d = coeffDict();
     const bool ownDict = (&d != static_cast<const dictionary*>(this));

@@ -15,6 +15,7 @@ Description
 #include "rbfqFoamMessages.H"
 #include "rbfqFoamConvert.H"
 #include "rbfqFoamCompat.H"
+#include "rbfqFoamKeywords.H"
 #include "Pstream.H"
 #include "clockTime.H"
 
@@ -317,6 +318,7 @@ void Foam::rbfQuaternionMotionSolver::constructMotion
     const rbfq::PointArray& freePositions
 )
 {
+    const rbfqDictionaryKeywords keywords(coeffDict());
     try
     {
         motion_.reset
@@ -324,7 +326,7 @@ void Foam::rbfQuaternionMotionSolver::constructMotion
             new rbfq::MeshMotion
             (
                 centres_->positions(), freePositions, settings,
-                centres_->bodies()
+                centres_->bodies(), &keywords
             )
         );
     }

@@ -6,16 +6,15 @@ License
 
 Description
     The core's settings from rbfQuaternionCoeffs: the method, the kernel and
-    its parameter, the RBF system's options, the data reduction and the
-    method's own keywords.  A bad value is a FatalIOError naming the
+    its parameter, the RBF system's options and the data reduction; the
+    method reads its own keywords (rbfq::MotionMethod::readKeywords).  A bad value is a FatalIOError naming the
     keyword (and, for names, the valid choices).
 
 \*---------------------------------------------------------------------------*/
 
 #include "rbfQuaternionMotionSolver.H"
 #include "rbfqFoamMessages.H"
-
-#include <algorithm>
+#include "rbfqFoamKeywords.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -40,7 +39,9 @@ Foam::rbfQuaternionMotionSolver::readSettings() const
         readKernel(s);
         readRbfOptions(s);
         readReduction(s);
-        readMethodKeywords(s);
+
+        // The method's own keywords (its registration declares them)
+        rbfq::MotionMethod::readKeywords(rbfqDictionaryKeywords(d), s);
     }
     catch (const rbfq::InputError& err)
     {
@@ -112,13 +113,13 @@ void Foam::rbfQuaternionMotionSolver::readRbfOptions
     (
         rbfq::Kernel::New(s.kernel, s.kernelParameters)
     );
-    // rigidMotionRbf: with the polynomial a motion common to every
-    // centre is reproduced exactly (a rigid whole-domain motion)
-    const bool rigid = (s.method == "rigidMotionRbf");
+    // On by default for some methods (rigidMotionRbf: a motion common to
+    // every centre is then reproduced exactly)
     s.rbf.polynomial = d.getOrDefault<bool>
     (
         "polynomial",
-        probe->conditionallyPositiveDefinite() || rigid
+        probe->conditionallyPositiveDefinite()
+     || rbfq::MotionMethod::keywordsOf(s.method).polynomialByDefault
     );
     if (emptyDir_ >= 0)
     {
@@ -195,51 +196,5 @@ void Foam::rbfQuaternionMotionSolver::readReduction
     s.reduction.check();
 }
 
-
-void Foam::rbfQuaternionMotionSolver::readMethodKeywords
-(
-    rbfq::MeshMotion::Settings& s
-) const
-{
-    const dictionary& d = coeffDict();
-
-    // rigidMotionRbf: the rotations' taper (negative: the default,
-    // set from the moving patches' extent at set-up)
-    s.rotationTaper = d.getOrDefault<scalar>("rotationTaper", -1);
-    if (d.found("rotationTaper") && !(s.rotationTaper >= 0))
-    {
-        throw rbfq::InputError
-        (
-            "rotationTaper",
-            "rotationTaper must be >= 0 (a length; 0: no taper)"
-        );
-    }
-
-    // Hybrid weighting
-    s.weight = d.getOrDefault<word>("weight", "Gaussian");
-    s.weightParameters.shapeParameter =
-        d.getOrDefault<scalar>("weightShapeParameter", 1);
-    s.hybridBlend = d.getOrDefault<word>("hybridBlend", "gapAware");
-    if (s.method == "hybrid")
-    {
-        // Validates the name and the shape parameter
-        rbfq::Weight::New(s.weight, s.weightParameters);
-
-        const std::vector<std::string> blends({"gapAware", "thesis"});
-        if
-        (
-            std::find(blends.begin(), blends.end(), s.hybridBlend)
-         == blends.end()
-        )
-        {
-            throw rbfq::InputError
-            (
-                "hybridBlend",
-                "Unknown hybridBlend '" + s.hybridBlend + "'",
-                blends
-            );
-        }
-    }
-}
 
 // ************************************************************************* //

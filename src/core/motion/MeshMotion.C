@@ -14,14 +14,15 @@ rbfq::MeshMotion::MeshMotion
     const PointArray& centres,
     const PointArray& points,
     const Settings& settings,
-    const std::vector<int>& centreBodies
+    const std::vector<int>& centreBodies,
+    const KeywordSource* keywords
 )
 :
     method_
     (
         MotionMethod::New
         (
-            MethodContext(centres, points, settings, centreBodies)
+            MethodContext(centres, points, settings, centreBodies, keywords)
         )
     )
 {}

@@ -77,7 +77,8 @@ public:
 
     //- Set up from reference centres and reference points to move.
     //  centreBodies: the body of each centre (hybrid gapAware,
-    //  rigidMotionRbf's rotation taper), or empty.
+    //  rigidMotionRbf's rotation taper), or empty; keywords: where the
+    //  settings came from, for a method's own keywords (or null).
     //  Throws InputError for bad settings, NumericalError for a singular
     //  or untrustworthy RBF system.
     MeshMotion
@@ -85,7 +86,8 @@ public:
         const PointArray& centres,
         const PointArray& points,
         const Settings& settings,
-        const std::vector<int>& centreBodies = std::vector<int>()
+        const std::vector<int>& centreBodies = std::vector<int>(),
+        const KeywordSource* keywords = nullptr
     );
 
     //- Largest distance from a point to its closest centre, over this

@@ -7,7 +7,24 @@ License
 
 #include "MotionMethod.H"
 
+#include <algorithm>
+#include <map>
 #include <sstream>
+
+// * * * * * * * * * * * * * * Local Definitions * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- The keywords of every registered method, created on first use (safe
+//  against static initialisation order)
+std::map<std::string, rbfq::MethodKeywords>& keywordTable()
+{
+    static std::map<std::string, rbfq::MethodKeywords> t;
+    return t;
+}
+
+} // End anonymous namespace
 
 // * * * * * * * * * * * * * * * MotionSettings  * * * * * * * * * * * * * * //
 
@@ -73,6 +90,66 @@ rbfq::MotionMethod::~MotionMethod()
 {}
 
 
+rbfq::MotionMethod::KeywordRegistration::KeywordRegistration
+(
+    const std::string& name,
+    const MethodKeywords& k
+)
+:
+    name_(name)
+{
+    keywordTable()[name] = k;
+}
+
+
+rbfq::MotionMethod::KeywordRegistration::~KeywordRegistration()
+{
+    keywordTable().erase(name_);
+}
+
+
+// * * * * * * * * * * * * * * * Keyword Functions * * * * * * * * * * * * * //
+
+rbfq::MethodKeywords rbfq::MotionMethod::keywords()
+{
+    return MethodKeywords();
+}
+
+
+rbfq::MethodKeywords rbfq::MotionMethod::keywordsOf(const std::string& method)
+{
+    const auto iter = keywordTable().find(method);
+    return iter == keywordTable().end() ? MethodKeywords() : iter->second;
+}
+
+
+std::vector<std::string> rbfq::MotionMethod::allKeywordNames()
+{
+    std::vector<std::string> all;
+    for (const auto& kv : keywordTable())
+    {
+        all.insert(all.end(), kv.second.names.begin(), kv.second.names.end());
+    }
+    std::sort(all.begin(), all.end());
+    all.erase(std::unique(all.begin(), all.end()), all.end());
+    return all;
+}
+
+
+void rbfq::MotionMethod::readKeywords
+(
+    const KeywordSource& source,
+    MotionSettings& settings
+)
+{
+    const MethodKeywords k(keywordsOf(settings.method));
+    if (k.read)
+    {
+        k.read(source, settings);
+    }
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void rbfq::MotionMethod::checkInput
@@ -103,6 +180,14 @@ void rbfq::MotionMethod::checkInput
 std::string rbfq::MotionMethod::description() const
 {
     return std::string();
+}
+
+
+std::string rbfq::MotionMethod::remedies() const
+{
+    return
+        "method rigidMotionRbf (large rotations, several bodies), a larger"
+        " supportRadius or a smoother kernel (e.g. WendlandC2)";
 }
 
 

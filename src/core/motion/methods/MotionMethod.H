@@ -26,6 +26,16 @@ Description
       - rigidMotionRbf: RBF interpolation of the rigid motions themselves
                         (screw motions), applied at every point.
 
+    A method owns its keywords: its class declares them with a static
+    keywords() (their names, the function that reads and checks them, its
+    default for the polynomial), which RBFQ_ADD_METHOD registers with the
+    method.  The OpenFOAM layer reads the general keywords (kernel, solver,
+    reduction, ...), then has the selected method read its own through a
+    KeywordSource (readKeywords()); its check of unknown keywords accepts
+    those every registered method declares (allKeywordNames()).  hybrid
+    reads weight, weightShapeParameter and hybridBlend, rigidMotionRbf
+    rotationTaper.
+
     A method may carry a state from step to step (rigidMotionRbf: the branch
     of each centre's rotation, for rotations beyond 180 degrees); state()
     and setState() let the caller write it with the time and read it back
@@ -45,6 +55,7 @@ SourceFiles
 #include "ReducedInterpolator.H"
 #include "RigidMotion.H"
 #include "Weight.H"
+#include "KeywordSource.H"
 
 #include <memory>
 #include <string>
@@ -58,8 +69,8 @@ SourceFiles
 #endif
 
 //- Register the method class Type under Name in
-//  rbfq::MotionMethod::MethodRegistry (at namespace scope in its .C, no
-//  semicolon after it)
+//  rbfq::MotionMethod::MethodRegistry, with the keywords Type::keywords()
+//  declares (at namespace scope in its .C, no semicolon after it)
 #define RBFQ_ADD_METHOD(Type, Name)                                           \
     namespace                                                                 \
     {                                                                         \
@@ -68,6 +79,12 @@ SourceFiles
         (                                                                     \
             Name,                                                             \
             &::rbfq::MotionMethod::make<Type>                                 \
+        );                                                                    \
+        const ::rbfq::MotionMethod::KeywordRegistration                       \
+        RBFQ_CONCAT(addMethodKeywords, __LINE__)                              \
+        (                                                                     \
+            Name,                                                             \
+            Type::keywords()                                                  \
         );                                                                    \
     }
 
@@ -91,6 +108,9 @@ struct MotionSettings
     //- Data reduction (off by default here; the OpenFOAM layer's default
     //  depends on the case)
     ReductionOptions reduction;
+
+    //- The built-in methods' own settings, read by the methods themselves
+    //  (MotionMethod::readKeywords)
 
     //- Hybrid: the weighting function and its parameters
     std::string weight;
@@ -122,6 +142,27 @@ struct MotionTimings
 };
 
 
+//- The keywords a method reads, declared in its registration
+struct MethodKeywords
+{
+    //- The keywords' names (the reader's check of unknown keywords
+    //  accepts those of every registered method)
+    std::vector<std::string> names;
+
+    //- Reads and checks them into the settings, or null.  Throws
+    //  InputError naming the keyword for a bad value.  A method with
+    //  settings that MotionSettings has no place for reads them in its
+    //  constructor instead, from MethodContext::keywords.
+    void (*read)(const KeywordSource&, MotionSettings&);
+
+    //- The method's default for the polynomial: on, whatever the kernel
+    //  (otherwise: on for conditionally positive definite kernels)
+    bool polynomialByDefault;
+
+    MethodKeywords() : names(), read(nullptr), polynomialByDefault(false) {}
+};
+
+
 //- What a method is constructed from (references: valid during the
 //  construction only)
 struct MethodContext
@@ -139,18 +180,24 @@ struct MethodContext
     //  centres of one body move alike; empty: each centre is its own body
     const std::vector<int>& centreBodies;
 
+    //- Where the settings came from, for a method's own keywords (may be
+    //  null: none given)
+    const KeywordSource* keywords;
+
     MethodContext
     (
         const PointArray& c,
         const PointArray& p,
         const MotionSettings& s,
-        const std::vector<int>& b
+        const std::vector<int>& b,
+        const KeywordSource* k = nullptr
     )
     :
         centres(c),
         points(p),
         settings(s),
-        centreBodies(b)
+        centreBodies(b),
+        keywords(k)
     {}
 };
 
@@ -168,6 +215,19 @@ public:
     {
         return std::unique_ptr<MotionMethod>(new M(c));
     }
+
+    //- Registers a method's keywords under its name for the lifetime of
+    //  the program (or library): RBFQ_ADD_METHOD makes one
+    class KeywordRegistration
+    {
+        std::string name_;
+
+    public:
+
+        KeywordRegistration(const std::string& name, const MethodKeywords& k);
+
+        ~KeywordRegistration();
+    };
 
 
 protected:
@@ -217,6 +277,24 @@ public:
     //- Registered method names
     static std::vector<std::string> names();
 
+    //- The keywords of a method that declares none (a method class
+    //  declares its own with a static keywords() of its own)
+    static MethodKeywords keywords();
+
+    //- The keywords the named method declares (none if unknown)
+    static MethodKeywords keywordsOf(const std::string& method);
+
+    //- The keywords every registered method declares, sorted
+    static std::vector<std::string> allKeywordNames();
+
+    //- Read the keywords of method settings.method into settings
+    //  (InputError naming the keyword for a bad value)
+    static void readKeywords
+    (
+        const KeywordSource& source,
+        MotionSettings& settings
+    );
+
 
     //- Destructor
     virtual ~MotionMethod();
@@ -229,6 +307,10 @@ public:
 
         //- Extra words for the set-up log line (e.g. ", weight Gaussian")
         virtual std::string description() const;
+
+        //- What to try when a step gives an invalid mesh (for the message
+        //  that stops the run)
+        virtual std::string remedies() const;
 
         //- Does solve() use the centres' rigid motions?
         virtual bool usesCentreMotions() const = 0;

@@ -8,6 +8,8 @@ License
 #include "HybridMethod.H"
 #include "stopWatch.H"
 
+#include <algorithm>
+
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 RBFQ_ADD_METHOD(rbfq::HybridMethod, "hybrid")
@@ -15,24 +17,44 @@ RBFQ_ADD_METHOD(rbfq::HybridMethod, "hybrid")
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+void rbfq::HybridMethod::check(const MotionSettings& s)
+{
+    // Unknown names fail here, before the factorization
+    Weight::New(s.weight, s.weightParameters);
+    const std::vector<std::string>& blends = blendNames();
+    if (std::find(blends.begin(), blends.end(), s.hybridBlend) == blends.end())
+    {
+        throw InputError
+        (
+            "hybridBlend",
+            "Unknown hybridBlend '" + s.hybridBlend + "'",
+            blends
+        );
+    }
+}
+
+
 const rbfq::MethodContext& rbfq::HybridMethod::checked
 (
     const MethodContext& context
 )
 {
-    // Unknown names fail here, before the factorization
-    Weight::New(context.settings.weight, context.settings.weightParameters);
-    const std::string& b = context.settings.hybridBlend;
-    if (b != "gapAware" && b != "thesis")
-    {
-        throw InputError
-        (
-            "hybridBlend",
-            "Unknown hybridBlend '" + b + "'",
-            std::vector<std::string>({"gapAware", "thesis"})
-        );
-    }
+    check(context.settings);
     return context;
+}
+
+
+void rbfq::HybridMethod::readKeywords
+(
+    const KeywordSource& source,
+    MotionSettings& s
+)
+{
+    s.weight = source.getWord("weight", "Gaussian");
+    s.weightParameters.shapeParameter =
+        source.getScalar("weightShapeParameter", 1);
+    s.hybridBlend = source.getWord("hybridBlend", "gapAware");
+    check(s);
 }
 
 
@@ -53,6 +75,22 @@ rbfq::HybridMethod::HybridMethod(const MethodContext& context)
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+rbfq::MethodKeywords rbfq::HybridMethod::keywords()
+{
+    MethodKeywords k;
+    k.names = {"weight", "weightShapeParameter", "hybridBlend"};
+    k.read = &HybridMethod::readKeywords;
+    return k;
+}
+
+
+const std::vector<std::string>& rbfq::HybridMethod::blendNames()
+{
+    static const std::vector<std::string> names({"gapAware", "thesis"});
+    return names;
+}
+
 
 std::string rbfq::HybridMethod::type() const
 {

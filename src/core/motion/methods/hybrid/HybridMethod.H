@@ -8,7 +8,7 @@ Class
     rbfq::HybridMethod
 
 Description
-    Method hybrid (METHOD.md section 3): the RBF displacement blended with
+    Method hybrid (doc/method.md): the RBF displacement blended with
     the rigid motion of the closest centre,
 
         delta(x0) = w delta_q(x0) + (1 - w) delta_RBF(x0),
@@ -49,11 +49,23 @@ class HybridMethod
     //- The context, after checking the weight's name (before factorizing)
     static const MethodContext& checked(const MethodContext& context);
 
+    //- Check the weight and the blend of the settings (InputError)
+    static void check(const MotionSettings& s);
+
+    //- Read weight, weightShapeParameter and hybridBlend into s
+    static void readKeywords(const KeywordSource& source, MotionSettings& s);
+
 
 public:
 
     //- Set up: factorize the RBF system, find the closest centres
     explicit HybridMethod(const MethodContext& context);
+
+    //- The keywords it reads: weight, weightShapeParameter, hybridBlend
+    static MethodKeywords keywords();
+
+    //- The names of the blends (hybridBlend)
+    static const std::vector<std::string>& blendNames();
 
     virtual std::string type() const;
 

@@ -54,6 +54,34 @@ rbfq::RigidMotionRbfMethod::RigidMotionRbfMethod(const MethodContext& context)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+rbfq::MethodKeywords rbfq::RigidMotionRbfMethod::keywords()
+{
+    MethodKeywords k;
+    k.names = {"rotationTaper"};
+    k.read = &RigidMotionRbfMethod::readKeywords;
+    k.polynomialByDefault = true;
+    return k;
+}
+
+
+void rbfq::RigidMotionRbfMethod::readKeywords
+(
+    const KeywordSource& source,
+    MotionSettings& s
+)
+{
+    s.rotationTaper = source.getScalar("rotationTaper", -1);
+    if (source.found("rotationTaper") && !(s.rotationTaper >= 0))
+    {
+        throw InputError
+        (
+            "rotationTaper",
+            "rotationTaper must be >= 0 (a length; 0: no taper)"
+        );
+    }
+}
+
+
 std::string rbfq::RigidMotionRbfMethod::type() const
 {
     return "rigidMotionRbf";
@@ -76,6 +104,15 @@ std::string rbfq::RigidMotionRbfMethod::description() const
     os  << ", rotation taper " << taper_.length() << " (" << nNear
         << " centres near another body)";
     return os.str();
+}
+
+
+std::string rbfq::RigidMotionRbfMethod::remedies() const
+{
+    return
+        "a larger supportRadius (a wider blend of the bodies' rotations), a"
+        " smoother kernel (e.g. WendlandC2) or finer cells where the bodies'"
+        " rotations differ";
 }
 
 

@@ -108,6 +108,11 @@ class RigidMotionRbfMethod
         RowMatrix field_;
 
 
+    //- Read rotationTaper into s (negative, its default: the caller sets
+    //  it from the geometry)
+    static void readKeywords(const KeywordSource& source, MotionSettings& s);
+
+
 public:
 
     //- Number of values per centre in state(): omega and v
@@ -116,10 +121,18 @@ public:
     //- Set up: factorize the RBF system
     explicit RigidMotionRbfMethod(const MethodContext& context);
 
+    //- The keywords it reads: rotationTaper; the polynomial on by default
+    //  (a motion common to every centre, a rigid motion of the whole
+    //  domain, is then reproduced exactly)
+    static MethodKeywords keywords();
+
     virtual std::string type() const;
 
     //- ", rotation taper L (N centres near another body)"
     virtual std::string description() const;
+
+    //- A wider support, a smoother kernel, finer cells
+    virtual std::string remedies() const;
 
     virtual bool usesCentreMotions() const { return true; }
 
