@@ -207,8 +207,9 @@ Usage
     with its arithmetic (a cell volume or a face area below VSMALL, a face
     pyramid below -SMALL, a face more than 90 degrees non-orthogonal), in
     one pass over the cells and faces and one reduction
-    (rbfQuaternionMotionSolverCheck.C; its geometry fields, 48 bytes a face
-    and 32 a cell, are kept between steps).  The warning or the FatalError
+    (rbfQuaternionMotionSolverCheck.C with rbfq::MeshValidity's rules; its
+    geometry fields, 48 bytes a face and 32 a cell, are kept between
+    steps).  The warning or the FatalError
     names the time and counts the invalid cells, the wrong face pyramids
     (as checkMesh counts them), the faces of zero area and the faces more
     than 90 degrees non-orthogonal, and gives the centre of the worst

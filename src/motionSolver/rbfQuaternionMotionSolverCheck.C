@@ -8,10 +8,11 @@ Description
     The check of every step's moved mesh (checkMotion warn | stop).
 
     The verdict is polyMesh::checkMeshMotion's, on every cell and face, with
-    its arithmetic: a cell volume below VSMALL, a face area below VSMALL, a
-    face pyramid below -SMALL (checkFacePyramids: face centre and area
-    normal as face::centre and face::areaNormal give them, apex the cell
-    centre) or a face more than 90 degrees non-orthogonal (internal and
+    its arithmetic and the rules of rbfq::MeshValidity (which the quality
+    function object's MeshQuality uses too): a cell volume below VSMALL, a
+    face area below VSMALL, a face pyramid below -SMALL (checkFacePyramids:
+    face centre and area normal as face::centre and face::areaNormal give
+    them, apex the cell centre) or a face more than 90 degrees non-orthogonal (internal and
     coupled faces, primitiveMeshTools::faceOrthogonality <= SMALL).  The
     geometry of the moved points is OpenFOAM's own (the face centres and
     areas, cell centres and volumes of checkMeshMotion, checkMesh and
@@ -41,6 +42,7 @@ Description
 #include "rbfqFoamCompat.H"
 #include "syncTools.H"
 #include "clockTime.H"
+#include "MeshValidity.H"
 
 #include <type_traits>
 #include <vector>
@@ -82,7 +84,7 @@ Foam::labelList countFailures
 
     forAll(cellVols, celli)
     {
-        if (cellVols[celli] < VSMALL)
+        if (rbfq::MeshValidity::badVolume(cellVols[celli]))
         {
             ++n[VOLUME];
             badCell[celli] |= BADVOLUME;
@@ -118,9 +120,16 @@ Foam::labelList countFailures
             N = sameNormal ? fAreas[facei] : f.areaNormal(p);
         }
     };
-    auto wrongPyramid = [&](const label celli, const scalar sign)
+    auto wrongPyramid = [&](const label celli, const bool owner)
     {
-        if (sign*((1.0/3.0)*(N & (cellCtrs[celli] - C))) < -SMALL)
+        const scalar v =
+            rbfq::MeshValidity::pyramidVolume(N & (cellCtrs[celli] - C));
+        if
+        (
+            owner
+          ? rbfq::MeshValidity::wrongOwnerPyramid(v)
+          : rbfq::MeshValidity::wrongNeighbourPyramid(v)
+        )
         {
             ++n[PYRAMID];
             badCell[celli] |= BADPYRAMID;
@@ -130,20 +139,22 @@ Foam::labelList countFailures
     for (label facei = 0; facei < nInternal; ++facei)
     {
         const vector& S = fAreas[facei];
-        if (mag(S) < VSMALL)
+        if (rbfq::MeshValidity::badArea(mag(S)))
         {
             ++n[AREA];
         }
         pyramidBase(facei);
-        wrongPyramid(own[facei], -1);
-        wrongPyramid(nei[facei], 1);
+        wrongPyramid(own[facei], true);
+        wrongPyramid(nei[facei], false);
         if
         (
-            primitiveMeshTools::faceOrthogonality
+            rbfq::MeshValidity::nonOrthogonal
             (
-                cellCtrs[own[facei]], cellCtrs[nei[facei]], S
+                primitiveMeshTools::faceOrthogonality
+                (
+                    cellCtrs[own[facei]], cellCtrs[nei[facei]], S
+                )
             )
-         <= SMALL
         )
         {
             ++n[NONORTHO];
@@ -163,20 +174,22 @@ Foam::labelList countFailures
 
             // A coupled face counts once (on its owner side), as in serial
             const label counted = (master || !coupled) ? AREA : OTHERSIDE;
-            if (mag(S) < VSMALL)
+            if (rbfq::MeshValidity::badArea(mag(S)))
             {
                 ++n[counted];
             }
             pyramidBase(facei);
-            wrongPyramid(own[facei], -1);
+            wrongPyramid(own[facei], true);
             if
             (
                 coupled
-             && primitiveMeshTools::faceOrthogonality
+             && rbfq::MeshValidity::nonOrthogonal
                 (
-                    cellCtrs[own[facei]], nbrCellCtrs[facei - nInternal], S
+                    primitiveMeshTools::faceOrthogonality
+                    (
+                        cellCtrs[own[facei]], nbrCellCtrs[facei - nInternal], S
+                    )
                 )
-             <= SMALL
             )
             {
                 ++n[master ? NONORTHO : OTHERSIDE];

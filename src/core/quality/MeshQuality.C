@@ -76,11 +76,6 @@ inline rbfq::Vec3 point(const rbfq::MeshQuality::PointsRef& p, const int i)
 } // End anonymous namespace
 
 
-// * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
-
-constexpr double rbfq::MeshQuality::minPyramidVolume;
-
-
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 void rbfq::MeshQuality::orientedFace
@@ -457,17 +452,24 @@ void rbfq::MeshQuality::measures
 
 int rbfq::MeshQuality::wrongPyramids(const int c, const Geometry& g) const
 {
-    // primitiveMeshTools::facePyramidVolume: (1/3) S_f . (c_f - c_cell)
-    // for the owner, its negative for the neighbour;
-    // primitiveMesh::checkFacePyramids: wrong below minPyrVol
+    // primitiveMesh::checkFacePyramids: the pyramid (1/3) S_f . (c_cell -
+    // c_f) of the owner must be negative, of the neighbour positive
     const Vec3& cc = g.cellCentres[c];
     int n = 0;
     for (int i = 0; i < mesh_.cellSize(c); ++i)
     {
         const int e = mesh_.cellFace(c, i);
         const int f = MeshConnectivity::faceIndex(e);
-        const double v = g.faceAreas[f].dot(g.faceCentres[f] - cc)/3;
-        if ((MeshConnectivity::flipped(e) ? -v : v) < minPyramidVolume)
+        const double v = MeshValidity::pyramidVolume
+        (
+            g.faceAreas[f].dot(cc - g.faceCentres[f])
+        );
+        if
+        (
+            MeshConnectivity::flipped(e)
+          ? MeshValidity::wrongNeighbourPyramid(v)
+          : MeshValidity::wrongOwnerPyramid(v)
+        )
         {
             ++n;
         }
@@ -765,7 +767,8 @@ void rbfq::MeshQuality::evaluate
         const int wrong = wrongPyramids(c, g);
         values.inverted[c] = inverted;
         values.wrongPyramids[c] = wrong;
-        values.invalid[c] = inverted || wrong > 0;
+        values.invalid[c] =
+            inverted || MeshValidity::badVolume(g.volumes[c]) || wrong > 0;
         values.nInverted += inverted;
         values.nWrongPyramids += wrong;
         values.nWrongPyramidCells += wrong > 0;

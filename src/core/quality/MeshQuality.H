@@ -10,7 +10,7 @@ Class
 Description
     Knupp's cell metrics f_size, f_shape and f_ss = f_size f_shape of every
     cell of a polyhedral mesh, against the same cell in a reference mesh
-    (METHOD.md section 5; formulas in KnuppMetrics), and whether each cell
+    (doc/method.md; formulas in KnuppMetrics), and whether each cell
     is valid for OpenFOAM.
 
     Geometry as OpenFOAM computes it (primitiveMeshFaceCentresAndAreas,
@@ -28,8 +28,9 @@ Description
           pyramids: N faces are incorrectly oriented"): the pyramid from
           the cell centre to a face, (1/3) S_f . (c_f - c_cell) for a face
           the cell owns (its negative for a face whose neighbour it is),
-          is below minPyramidVolume = -1e-15 (OpenFOAM's -SMALL, as
-          checkMesh and checkMeshMotion call checkFacePyramids).
+          is below -1e-15 (OpenFOAM's -SMALL, as checkMesh and
+          checkMeshMotion call checkFacePyramids).  The rules are
+          MeshValidity's, which the motion solver's check uses too.
         Values::nWrongPyramids counts the wrong pyramids, one per (cell,
         face), which is checkMesh's N (it counts a face twice when both of
         its pyramids are wrong) in serial and in parallel alike.  On
@@ -49,7 +50,7 @@ Description
         measure.
 
     Shape: which cells get which metric (decided once, from the topology).
-        - 2D triangle: Knupp's triangle shape (exact, METHOD.md), oriented
+        - 2D triangle: Knupp's triangle shape (exact, doc/method.md), oriented
           by the cell's outward direction.
         - 2D quadrilateral: Knupp's quadrilateral shape, the harmonic mean
           of the four corner shapes with the square's corner as target
@@ -59,7 +60,7 @@ Description
           (a regular hexagon gives 1, a regular pentagon 0.974, a regular
           octagon 0.947; corner targets would give 0 at the straight
           corners of hanging nodes).
-        - Tetrahedron: Knupp's tetrahedron shape (exact, METHOD.md).
+        - Tetrahedron: Knupp's tetrahedron shape (exact, doc/method.md).
         - Cells with triangle and quadrilateral faces only (hexahedra,
           prisms, pyramids, and the like): the harmonic mean of the corner
           shapes at every point shared by exactly three faces, the target
@@ -127,6 +128,7 @@ SourceFiles
 
 #include "KnuppMetrics.H"
 #include "MeshConnectivity.H"
+#include "MeshValidity.H"
 
 #include <vector>
 
@@ -188,10 +190,6 @@ public:
         //- Number of invalid cells
         int nInvalid = 0;
     };
-
-    //- Face pyramids below this volume are wrongly oriented (OpenFOAM's
-    //  -SMALL, as checkMesh and polyMesh::checkMeshMotion use it)
-    static constexpr double minPyramidVolume = -1e-15;
 
 
 private:
