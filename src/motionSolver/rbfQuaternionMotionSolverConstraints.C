@@ -7,7 +7,8 @@ License
 Description
     Boundary constraints: the patches this solver refuses (wedge, cyclic and
     other coupled patches), the free points of symmetryPlane and symmetry
-    patches that slide in their planes (their projections), and the
+    patches that slide in their planes (their projections:
+    rbfq::SlidingProjection), and the
     symmetry plane the centres are mirrored across.  Further constraints
     on the boundary (wedges, slip patches) belong here.
 
@@ -21,6 +22,7 @@ Description
 #include "coupledPolyPatch.H"
 #include "processorPolyPatch.H"
 #include "PatchTools.H"
+#include "SlidingProjection.H"
 
 #include <map>
 #include <vector>
@@ -65,7 +67,7 @@ void Foam::rbfQuaternionMotionSolver::findSlidingPoints
 
     // Free points on symmetry patches: the normals of the planes they must
     // stay in
-    std::map<label, std::vector<vector>> normals;
+    std::map<label, std::vector<rbfq::Vec3>> normals;
     forAll(pbm, patchi)
     {
         const polyPatch& pp = pbm[patchi];
@@ -92,37 +94,25 @@ void Foam::rbfQuaternionMotionSolver::findSlidingPoints
         {
             if (!onBoundary[mp[i]])
             {
-                normals[mp[i]].push_back(tn()[i]/max(mag(tn()[i]), VSMALL));
+                normals[mp[i]].push_back
+                (
+                    rbfqConvert::toVec3(tn()[i]/max(mag(tn()[i]), VSMALL))
+                );
             }
         }
     }
 
+    // The projections on the directions they may move in (the core's)
     slidingPoints_.setSize(label(normals.size()));
     slidingProjections_.setSize(label(normals.size()));
     label k = 0;
     for (const auto& pn : normals)
     {
-        // Independent normals (Gram-Schmidt)
-        std::vector<vector> basis;
-        for (const vector& n : pn.second)
-        {
-            vector r(n);
-            for (const vector& b : basis)
-            {
-                r -= (r & b)*b;
-            }
-            if (mag(r) > 1e-3)
-            {
-                basis.push_back(r/mag(r));
-            }
-        }
-        tensor P(tensor::I);
-        for (const vector& b : basis)
-        {
-            P -= b*b;
-        }
         slidingPoints_[k] = pn.first;
-        slidingProjections_[k] = P;
+        slidingProjections_[k] = rbfqConvert::toTensor
+        (
+            rbfq::SlidingProjection::fromNormals(pn.second)
+        );
         ++k;
     }
 

@@ -286,18 +286,13 @@ void Foam::rbfQuaternionMotionSolver::packRepairRegion
         {
             P = slidingProjections_[slideIndex[p]] & planeProjection;
         }
-        Eigen::Matrix3d Pm;
-        for (direction k = 0; k < 9; ++k)
-        {
-            Pm(k/3, k%3) = P[k];
-        }
         rbfq::RepairProblem::appendNode
         (
             data,
             rbfqConvert::toVec3(ref[p]),
             rbfqConvert::toVec3(newPoints[p]),
             rbfqConvert::toVec3(project(ref[p])),
-            Pm,
+            rbfqConvert::toMatrix3(P),
             !blocked[p]
         );
     }

@@ -7,7 +7,8 @@ License
 Description
     Conversions between OpenFOAM's types and the rbfQuaternion core's:
     pointField <-> rbfq::PointArray (same layout: contiguous x y z), vector
-    <-> rbfq::Vec3, faceList -> rbfq::BoundarySurface::FaceList.
+    <-> rbfq::Vec3, tensor <-> Eigen::Matrix3d (row by row), faceList ->
+    rbfq::BoundarySurface::FaceList.
 
 \*---------------------------------------------------------------------------*/
 
@@ -16,6 +17,7 @@ Description
 
 #include "pointField.H"
 #include "faceList.H"
+#include "tensor.H"
 
 #include "rbfqTypes.H"
 #include "BoundarySurface.H"
@@ -56,6 +58,28 @@ inline rbfq::Vec3 toVec3(const vector& v)
 inline vector toVector(const rbfq::Vec3& v)
 {
     return vector(v[0], v[1], v[2]);
+}
+
+//- OpenFOAM tensor -> core matrix (T[3 r + c] = M(r, c))
+inline Eigen::Matrix3d toMatrix3(const tensor& T)
+{
+    Eigen::Matrix3d M;
+    for (direction k = 0; k < tensor::nComponents; ++k)
+    {
+        M(k/3, k%3) = T[k];
+    }
+    return M;
+}
+
+//- Core matrix -> OpenFOAM tensor
+inline tensor toTensor(const Eigen::Matrix3d& M)
+{
+    tensor T;
+    for (direction k = 0; k < tensor::nComponents; ++k)
+    {
+        T[k] = M(k/3, k%3);
+    }
+    return T;
 }
 
 //- OpenFOAM faces -> core faces (same point numbering)
