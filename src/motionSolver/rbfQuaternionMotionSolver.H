@@ -113,9 +113,10 @@ Description
     that region's points by more than the boundary moved in the step.
     It carries motions where every interpolation turns or squeezes a few
     cells too fast (slatsAndFlaps: the pocket between the slat and the
-    main element's nose); it cannot help where the reference mesh itself
-    is marginal (a cell whose face pyramid is nearly flat before any
-    motion keeps that shape and so does not fall below minQuality).
+    main element's nose, doc/slatsAndFlapsStudy.md); it cannot help where
+    the reference mesh itself is marginal (a cell whose face pyramid is
+    nearly flat before any motion keeps that shape and so does not fall
+    below minQuality).
 
     Near-coincident boundary points (closer than 1e-3 of the shortest
     boundary edge at either) are one centre, the moving patch's first.
@@ -227,11 +228,10 @@ Usage
     compact (supportRadius): WendlandC0, WendlandC2, WendlandC4, WendlandC6,
     CTPSC0, CTPSC1, CTPSC2a, CTPSC2b.  For the largest rotations with
     rigidMotionRbf, CTPSC0 ((1 - xi)^5, a cusp at the centres) with a wide
-    support goes furthest of the kernels measured (with the polynomial):
-    the leaf past a full turn (supportRadius 15), the four-element airfoil
-    305 degrees (19, coarse mesh), the aircraft 151 (80), against Wendland
-    C0's 352 (Rs 11, no polynomial), 255 and 147; in narrow slots between
-    bodies it stops where Wendland C0 stops.
+    support goes furthest of the kernels compared (with the polynomial);
+    in narrow slots between bodies it stops where Wendland C0 stops.  The
+    figures: doc/leafStudy.md, doc/fourElementAirfoilStudy.md,
+    doc/aircraftStudy.md.
 
     Weights: Gaussian, exponential, WendlandC0, WendlandC2 (the Wendland
     weights scale with the largest wall distance of the mesh).  Unknown
@@ -246,14 +246,15 @@ Usage
     it acts, which also logs a line of its own) and of the motion check
     among the total's:
     \verbatim
-    rbfQuaternion: step 12 time 12: solve 0.0021 s, evaluate 0.035 s, ...
-        ..., total 0.041 s (check 0.0032 s), max boundary displacement ...
-    rbfQuaternion: shape repair at time 40: 65 cells below minQuality 0.2,
-        region 356 cells, 278 points free, worst quality 0.0299 -> 0.147,
-        200 iterations, 0.249 s
-    rbfQuaternion: step 40 time 40: ..., total 0.257 s (shape repair
-        0.25 s, check 0.0021 s), ...
+    rbfQuaternion: step <i> time <t>: solve <s> s, evaluate <s> s, ...
+        ..., total <s> s (check <s> s), max boundary displacement <d>
+    rbfQuaternion: shape repair at time <t>: <n> cells below minQuality
+        0.2, region <n> cells, <n> points free, worst quality <q> -> <q>,
+        <n> iterations, <s> s
+    rbfQuaternion: step <i> time <t>: ..., total <s> s (shape repair
+        <s> s, check <s> s), ...
     \endverbatim
+    (Costs: doc/aircraftBenchmark.md.)
 
 SourceFiles
     rbfQuaternionMotionSolver.C

@@ -8,7 +8,7 @@ Class
     rbfq::HybridBlend
 
 Description
-    The thesis's hybrid (METHOD.md section 3): the rigid motion of a point's
+    The thesis's hybrid (doc/method.md): the rigid motion of a point's
     closest boundary point, blended with the RBF displacement,
 
         delta(x0) = w(d) delta_q + (1 - w(d)) delta_RBF(x0),
@@ -29,8 +29,8 @@ Description
     points, in the same global order.
 
     The thesis's w(d) alone (blend thesis) tears the mesh where the closest
-    point switches between bodies that move differently (METHOD.md section
-    3): delta_q jumps there by w(d) times the difference of the two motions.
+    point switches between bodies that move differently (doc/method.md):
+    delta_q jumps there by w(d) times the difference of the two motions.
     The gap-aware blend (the default) multiplies w(d) by a factor of the
     point's place in the gap between its own body and the nearest other
     one,
@@ -47,16 +47,15 @@ Description
     d2)/4): the rigid motion is carried only by the cells close to A, and
     the RBF, which already matches A's motion at its wall, takes the rest
     of the gap.  Ending the blend at the switch itself (s_e = 1) left a
-    steep blend across the whole gap: on the coarse wing in a channel
-    (walls one chord away, Wendland C2 Rs 3, Gaussian weight 1) the
-    hybrid's critical pitch was 35 degrees, against 55 for rbf alone;
-    s_e 1/2: 47; 1/3 and 1/4: 55.
+    steep blend across the whole gap, which made the hybrid fail well
+    before rbf alone on the wing in a channel (doc/wingChannelStudy.md
+    compares the blends).
     Bodies: the caller's labels, one per boundary point; a negative label
     is a fixed wall.  Points whose closest boundary point is on a fixed
     wall get g = 0, the RBF alone: the wall's motion is zero, which the RBF
     matches there already, and pulling the cells towards it would only
     squeeze them between the wall and a moving body (on a wing one chord
-    from a channel's walls that halved the critical angle).  With a single
+    from a channel's walls it made the mesh fail much earlier).  With a single
     moving body and no fixed wall g = 1.
 
 Usage

@@ -16,9 +16,8 @@ Description
     element gives rotation data that jump from the slat's angle to zero
     across that gap.  The RBF fit of such a jump has large, oscillating
     weights, and the interpolated rotation, multiplied by the lever arm of
-    every point from the hinge, moved cells one chord away by tens of
-    times the largest boundary displacement (coarse slatsAndFlaps case:
-    inverted cells at 2 degrees of flap with Wendland C2 Rs 10).
+    every point from the hinge, moved cells one chord away by many times
+    the largest boundary displacement (doc/slatsAndFlapsStudy.md).
 
     The taper removes the jump from the data, not from the motion.  Centre
     j keeps the share alpha_j of its rotation vector omega_j and takes the

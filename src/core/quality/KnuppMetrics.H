@@ -10,7 +10,7 @@ Class
 Description
     Knupp's algebraic quality metrics of single elements (P.M. Knupp,
     "Algebraic mesh quality metrics", SIAM J. Sci. Comput. 23, 2001), as
-    METHOD.md section 5 states them: the formulas only, on points given by
+    doc/method.md states them: the formulas only, on points given by
     the caller.  MeshQuality applies them to the cells of a mesh.
 
     Notation: A is the Jacobian of an element at a corner (its columns are

@@ -8,7 +8,7 @@ Class
     rbfq::QualityStatistics
 
 Description
-    Mesh-level statistics of the cell metrics (METHOD.md section 5): the
+    Mesh-level statistics of the cell metrics (doc/method.md): the
     number of cells, mean, standard deviation and minimum of f_ss, minimum
     of f_shape, the number of inverted cells (measure not positive), of
     wrongly oriented face pyramids, of cells with one, and of invalid cells

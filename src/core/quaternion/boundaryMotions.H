@@ -9,7 +9,7 @@ InNamespace
 
 Description
     A quaternion and a translation at every point of a moving boundary
-    patch (METHOD.md section 2), from the patch's reference surface and its
+    patch (doc/method.md), from the patch's reference surface and its
     deformed positions:
 
     1. Q1 turns the reference unit normal n_u onto the deformed one n_d

@@ -8,7 +8,7 @@ Class
     rbfq::Weight
 
 Description
-    Weighting functions w(d) of the hybrid blend (METHOD.md section 3):
+    Weighting functions w(d) of the hybrid blend (doc/method.md):
     w(0) = 1, decreasing with the distance d of a point from its closest
     boundary point.  The blend gives the quaternion motion the weight w and
     the RBF displacement 1 - w.

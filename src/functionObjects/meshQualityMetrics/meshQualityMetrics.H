@@ -13,7 +13,7 @@ Group
 
 Description
     Knupp's mesh quality metrics of every cell against the same cell in a
-    reference mesh (METHOD.md section 5): relative size f_size, shape
+    reference mesh (doc/method.md): relative size f_size, shape
     f_shape and size-shape f_ss = f_size f_shape, all in [0, 1] and 0 for a
     degenerate or invalid cell, with their statistics per time step.  For
     moving meshes: any dynamic-mesh solver (moveDynamicMesh, pimpleFoam,
@@ -69,8 +69,8 @@ Description
     The first time invalid cells appear, a message gives that time, the
     counts of both kinds and the last time without invalid cells, with
     their motion angles when \c angle or \c omega is given: the last of
-    these is the critical angle (METHOD.md: the last angle before the first
-    invalid mesh, so run the motion in small steps, e.g. one degree per
+    these is the critical angle (doc/method.md: the last angle before the
+    first invalid mesh, so run the motion in small steps, e.g. one degree per
     time step).
 
     stopAtInverted: at the first execution with invalid cells (a non-

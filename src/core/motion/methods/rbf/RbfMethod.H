@@ -9,7 +9,7 @@ Class
 
 Description
     Method rbf: every point moves by the RBF interpolation of the centres'
-    displacements (METHOD.md section 1),
+    displacements (doc/method.md),
 
         delta(x) = sum_j w_j phi(|x - c_j|)  [+ a + B x].
 

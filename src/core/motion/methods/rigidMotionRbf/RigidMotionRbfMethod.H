@@ -8,7 +8,7 @@ Class
     rbfq::RigidMotionRbfMethod
 
 Description
-    Method rigidMotionRbf (METHOD.md section 3b): the rigid motions of the
+    Method rigidMotionRbf (doc/method.md): the rigid motions of the
     centres themselves are interpolated, and every point moves by the rigid
     motion interpolated at it.
 
