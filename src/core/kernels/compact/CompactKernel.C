@@ -16,7 +16,9 @@ rbfq::kernels::CompactKernel::CompactKernel
 )
 :
     Kernel(params.supportRadius),
-    invRs_(1.0/params.supportRadius)
+    // No division by 0 (a trapped floating-point exception under
+    // OpenFOAM's FOAM_SIGFPE, not the error below)
+    invRs_(params.supportRadius > 0 ? 1.0/params.supportRadius : 0)
 {
     // Thrown before anything uses invRs_
     checkPositive(kernelName, "supportRadius", params.supportRadius);
