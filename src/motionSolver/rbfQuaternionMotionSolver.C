@@ -43,8 +43,19 @@ Foam::rbfQuaternionMotionSolver::rbfQuaternionMotionSolver
     const IOdictionary& dict
 )
 :
-    displacementMotionSolver(mesh, dict, typeName)
+    // pointDisplacement: read, or built without a file (its motions are
+    // then all in movingPatches)
+    displacementMotionSolver
+    (
+        mesh,
+        dict,
+        readOrBuildDisplacement(mesh)(),
+        pointIOField(points0MotionSolver::points0IO(mesh)),
+        typeName
+    ),
+    displacementBuilt_(!displacementFileFound(mesh))
 {
+    pointDisplacement_.checkIn();
     checkKeywords();
     readCheckMotion();
     readShapeRepair();

@@ -50,7 +50,8 @@ Description
         function (given in this dictionary) or from its condition in
         0/pointDisplacement (fixedValue, uniformFixedValue,
         solidBodyMotionDisplacement, or one set by another library, e.g. a
-        fluid-structure coupling);
+        fluid-structure coupling; the file is optional when every motion
+        is given here);
       - from the reference and deformed area-weighted point normals (and, in
         3D, the edges around each point), a quaternion and a translation are
         built at every moving boundary point; static patches do not move;
@@ -161,8 +162,8 @@ Usage
         movingPatches | dictionary patch -> motion, or list of patches (motion from pointDisplacement) | dict/wordRes | yes |
         staticPatches | patches that do not move            | wordRes | no | all non-constraint patches not moving
         method        | rbf, hybrid or rigidMotionRbf       | word   | no  | hybrid
-        kernel        | RBF kernel (see below)              | word   | yes |
-        supportRadius | support radius of a compact kernel  | scalar | compact kernels |
+        kernel        | RBF kernel (see below)              | word   | no  | WendlandC2
+        supportRadius | support radius of a compact kernel  | scalar | no  | the largest distance from a static boundary point to the moving patches (below)
         shapeParameter| shape parameter of a global kernel  | scalar | global kernels |
         polynomial    | add a linear polynomial to the RBF  | bool   | no  | false (true for multiquadric, thinPlateSpline, rigidMotionRbf)
         solver        | automatic, cholesky or indefinite   | word   | no  | automatic
@@ -170,7 +171,7 @@ Usage
         maxConditionNumber | largest accepted condition estimate | scalar | no | 1e12
         evaluationCache | MiB per processor for the kernel values at the mesh points, stored once instead of computed every step (past it, those of the first points that fit; 0: never) | scalar | no | 512
         weight        | hybrid weighting function           | word   | hybrid | Gaussian
-        weightShapeParameter | shape parameter of the weight | scalar | no | 1
+        weightShapeParameter | shape parameter of the weight (1/length) | scalar | no | 2 over the moving patches' extent
         hybridBlend   | hybrid: gapAware (w falls to 0 where the closest body switches) or thesis | word | no | gapAware
         reduction     | data reduction: auto, on or off     | word   | no  | auto (on from 2000 boundary points unless the support is small)
         reductionTolerance | selection stops at this boundary error, relative to the largest boundary value | scalar | no | 1e-3
@@ -192,6 +193,38 @@ Usage
         maxIterations | most optimiser iterations a step    | label  | no  | 200
         maxCells      | a larger region is not repaired (a warning) | label | no | 100000
     \endtable
+
+    A dictionary with only movingPatches: the kernel is WendlandC2 and
+    its supportRadius the largest distance from a static boundary point
+    to the closest moving-patch point (measured on the reference points,
+    in the plane of a 2D case, with the mirror images of a symmetry plane;
+    without static patches, from any mesh point), so that the support of
+    the moving boundary reaches the farthest fixed wall: the best radius
+    of four of the six studies to within 5 % (README).  The hybrid's
+    weightShapeParameter is 2 over the diagonal of the moving patches'
+    bounding box (in the plane in 2D; the box correctionRadius and
+    rotationTaper take a quarter of): the Gaussian weight is exp(-1) at
+    half that extent from the wall.  A global kernel still needs its
+    shapeParameter.  The log prints what was chosen:
+    \verbatim
+    rbfQuaternion: kernel WendlandC2 (default), supportRadius 11.2 (default:
+        the largest distance from a static boundary point to the moving
+        patches, in the plane), weightShapeParameter 0.741 (default: 2 over
+        the moving patches' extent 2.7)
+    \endverbatim
+    If that radius leaves the system ill-conditioned, the error says it
+    was the default and names the remedies (supportRadius,
+    maxConditionNumber, reduction on).  A zero default radius (no moving
+    point apart from the static ones) is a FatalIOError asking for
+    supportRadius.
+
+    0/pointDisplacement is optional when every moving patch has its
+    motion in movingPatches: without the file, the solver builds the field
+    (fixedValue zero on every patch, the constraint type where the mesh
+    has one: empty, wedge, symmetryPlane, symmetry, cyclic, processor) and
+    writes it with every time; a restart reads it back.  A moving patch
+    whose motion comes from pointDisplacement ({} or a list of names)
+    without the file is a FatalIOError naming the patch and the file.
 
     Patches: movingPatches (its keys or its list) and staticPatches take
     patch names, patch groups (e.g. wall) and quoted regular expressions
@@ -264,6 +297,7 @@ SourceFiles
     rbfQuaternionMotionSolverState.C
     rbfQuaternionMotionSolverStep.C
     rbfQuaternionMotionSolverConstraints.C
+    rbfQuaternionMotionSolverDefaults.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -388,6 +422,12 @@ class rbfQuaternionMotionSolver
         //  <time>/uniform/rbfQuaternionState and read back on a restart;
         //  unset for methods without a state
         autoPtr<IOdictionary> state_;
+
+        // A dictionary with only movingPatches (issue 19):
+        // rbfQuaternionMotionSolverDefaults.C
+
+            //- Was pointDisplacement built (no file at the start time)?
+            bool displacementBuilt_ = false;
 
         //- One step's motion of the moving patches
         struct BoundaryMotion
@@ -523,6 +563,58 @@ class rbfQuaternionMotionSolver
             //- The symmetry plane to mirror the centres across, if there
             //  is exactly one symmetryPlane patch
             void findMirrorPlane();
+
+        // Defaults of a minimal dictionary
+        // (rbfQuaternionMotionSolverDefaults.C)
+
+            //- The start time's pointDisplacement, unregistered, with the
+            //  read option r
+            static IOobject displacementIO
+            (
+                const polyMesh& mesh,
+                const IOobject::readOption r = IOobject::NO_READ
+            );
+
+            //- Has the start time a pointDisplacement file?
+            static bool displacementFileFound(const polyMesh& mesh);
+
+            //- The start time's pointDisplacement: read if there is a
+            //  file, else fixedValue zero on every patch (constraint
+            //  patches: their constraint type); unregistered, with
+            //  NO_READ (the copy the base class makes must not read again)
+            static tmp<pointVectorField> readOrBuildDisplacement
+            (
+                const polyMesh& mesh
+            );
+
+            //- Without a pointDisplacement file, a moving patch whose
+            //  motion comes from it is a FatalIOError naming the patch
+            //  and the file
+            void checkDisplacementFile() const;
+
+            //- A compact kernel without a supportRadius in the dictionary?
+            bool supportRadiusDefaulted
+            (
+                const rbfq::MeshMotion::Settings& s
+            ) const;
+
+            //- The default support radius (the largest distance from a
+            //  static centre to the closest moving one; none static: from
+            //  a free point, over the processors) into settings, and the
+            //  log line of the defaults chosen (collective)
+            void defaultSupportRadius
+            (
+                rbfq::MeshMotion::Settings& settings,
+                const rbfq::PointArray& freePositions,
+                const scalar mergeTol
+            ) const;
+
+            //- For the ill-conditioned system's error: that the radius
+            //  was the default, and the remedies ("" if it was given)
+            std::string defaultRadiusRemedies
+            (
+                const rbfq::MeshMotion::Settings& settings
+            ) const;
 
         // State (rbfQuaternionMotionSolverState.C)
 

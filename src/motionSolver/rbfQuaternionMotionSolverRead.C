@@ -422,6 +422,7 @@ void Foam::rbfQuaternionMotionSolver::readStaticPatches()
 void Foam::rbfQuaternionMotionSolver::readPatches()
 {
     readMovingPatches();
+    checkDisplacementFile();
     checkMovingConditions();
     readStaticPatches();
 

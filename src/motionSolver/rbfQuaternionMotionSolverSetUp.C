@@ -44,6 +44,7 @@ void Foam::rbfQuaternionMotionSolver::setUp()
     collectCentres(mergeTol);
 
     const rbfq::PointArray freePositions(findFreePoints());
+    defaultSupportRadius(settings, freePositions, mergeTol);
 
     shareReduction(settings);
     constructMotion(settings, freePositions);
@@ -133,10 +134,16 @@ void Foam::rbfQuaternionMotionSolver::defaultLengths
 ) const
 {
     // Data reduction: by default the wall correction reaches a quarter of
-    // the moving patches' extent; so does rigidMotionRbf's rotation taper
+    // the moving patches' extent; so does rigidMotionRbf's rotation taper.
+    // The hybrid's Gaussian weight (not given: < 0) falls to exp(-1) at
+    // half that extent
     if
     (
-        !(settings.reduction.correctionRadius <= 0 || settings.rotationTaper < 0)
+        !(
+            settings.reduction.correctionRadius <= 0
+         || settings.rotationTaper < 0
+         || settings.weightParameters.shapeParameter < 0
+        )
     )
     {
         return;
@@ -158,6 +165,12 @@ void Foam::rbfQuaternionMotionSolver::defaultLengths
     if (settings.rotationTaper < 0)
     {
         settings.rotationTaper = quarter;
+    }
+    if (settings.weightParameters.shapeParameter < 0)
+    {
+        // w = exp(-1) at half the extent from the wall
+        settings.weightParameters.shapeParameter =
+            2/max(bodies.mag(), mergeTol);
     }
 }
 
@@ -339,6 +352,7 @@ void Foam::rbfQuaternionMotionSolver::constructMotion
         FatalErrorInFunction
             << "rbfQuaternion: the RBF system cannot be trusted:" << nl
             << err.what() << nl
+            << defaultRadiusRemedies(settings).c_str()
             << "(settings from " << coeffDict().name() << ")" << nl
             << "The mesh has not been moved." << nl
             << exit(FatalError);

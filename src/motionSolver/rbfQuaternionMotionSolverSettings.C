@@ -58,7 +58,7 @@ void Foam::rbfQuaternionMotionSolver::readKernel
 ) const
 {
     const dictionary& d = coeffDict();
-    s.kernel = d.get<word>("kernel");
+    s.kernel = d.getOrDefault<word>("kernel", "WendlandC2");
     if (!rbfq::Kernel::registry::found(s.kernel))
     {
         throw rbfq::InputError
@@ -72,6 +72,11 @@ void Foam::rbfQuaternionMotionSolver::readKernel
     const char* params[] = {"supportRadius", "shapeParameter"};
     for (const char* p : params)
     {
+        if (needed == "supportRadius" && p == needed && !d.found(p))
+        {
+            // The default, from the geometry: defaultSupportRadius (set-up)
+            continue;
+        }
         if (needed == p)
         {
             const scalar v = d.get<scalar>(p);

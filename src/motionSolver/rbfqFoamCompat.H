@@ -20,6 +20,13 @@ Description
           and cells with the given points, constructed with primitiveMesh's
           public constructor from sizes).
 
+    rbfqCompat::pointMeshOf
+        The mesh's pointMesh as displacementMotionSolver's own constructor
+        takes it: v2412 reads constant/polyMesh/pointMesh/boundary if it is
+        there (pointMesh::New(mesh, READ_IF_PRESENT)), v1912 has no such
+        file (pointMesh::New(mesh)); the versions between, not compiled
+        against here, take v1912's call, which they all have.
+
     rbfqCompat::broadcastList
         The master's list to every processor: Pstream::broadcast from v2206
         (Pstream::listCombineScatter is deprecated in v2412), the equivalent
@@ -35,6 +42,7 @@ SourceFiles
 
 #include "primitiveMesh.H"
 #include "Pstream.H"
+#include "pointMesh.H"
 
 #if (OPENFOAM >= 2012)
     #include "primitiveMeshTools.H"
@@ -123,6 +131,17 @@ inline void movedGeometry
     );
 #else
     movedPrimitiveMesh(mesh, p).geometry(fCtrs, fAreas, cellCtrs, cellVols);
+#endif
+}
+
+
+//- The mesh's pointMesh, as displacementMotionSolver constructs it
+inline const pointMesh& pointMeshOf(const polyMesh& mesh)
+{
+#if (OPENFOAM >= 2412)
+    return pointMesh::New(mesh, IOobject::READ_IF_PRESENT);
+#else
+    return pointMesh::New(mesh);
 #endif
 }
 

@@ -108,8 +108,11 @@ else
     fail "twoMotions: no such error"; grep -A6 "FOAM FATAL" log.bad.twoMotions | head -8
 fi
 
-badCase missingKernel "kernel.*not found|not found.*kernel" \
-    "kernel|-remove"
+# kernel and supportRadius have defaults (minimalDictionary.sh); a global
+# kernel's shapeParameter has none
+badCase missingShapeParameter "shapeParameter.*not found|not found.*shapeParameter" \
+    "kernel|-set|inverseMultiquadric" \
+    "supportRadius|-remove"
 
 badCase missingMovingPatches "'movingPatches' is missing" \
     "movingPatches|-remove"

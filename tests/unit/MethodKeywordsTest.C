@@ -125,7 +125,13 @@ TEST(MethodKeywords, HybridReadsAndChecksItsKeywords)
     rbfq::MotionMethod::readKeywords(k, s);
     EXPECT_EQ(s.weight, "Gaussian");
     EXPECT_EQ(s.hybridBlend, "gapAware");
-    EXPECT_EQ(s.weightParameters.shapeParameter, 1);
+    EXPECT_EQ(s.weightParameters.shapeParameter, -1);  // set from the geometry
+    k.entries["weightShapeParameter"] = "0.5";
+    rbfq::MotionMethod::readKeywords(k, s);
+    EXPECT_EQ(s.weightParameters.shapeParameter, 0.5);
+    k.entries["weightShapeParameter"] = "-1";
+    EXPECT_THROW(rbfq::MotionMethod::readKeywords(k, s), rbfq::InputError);
+    k.entries.erase("weightShapeParameter");
 
     k.entries["weight"] = "WendlandC0";
     k.entries["hybridBlend"] = "thesis";

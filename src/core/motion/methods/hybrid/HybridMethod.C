@@ -51,10 +51,19 @@ void rbfq::HybridMethod::readKeywords
 )
 {
     s.weight = source.getWord("weight", "Gaussian");
+    // Not given: -1, the caller's default from the geometry (the OpenFOAM
+    // layer: 2 over the moving patches' extent)
     s.weightParameters.shapeParameter =
-        source.getScalar("weightShapeParameter", 1);
+        source.found("weightShapeParameter")
+      ? source.getScalar("weightShapeParameter", 1)
+      : -1;
     s.hybridBlend = source.getWord("hybridBlend", "gapAware");
-    check(s);
+    MotionSettings checkable(s);
+    if (!source.found("weightShapeParameter"))
+    {
+        checkable.weightParameters.shapeParameter = 1;
+    }
+    check(checkable);
 }
 
 
