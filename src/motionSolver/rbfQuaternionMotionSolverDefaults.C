@@ -26,6 +26,7 @@ Description
 #include "rbfqFoamMessages.H"
 #include "rbfqFoamCompat.H"
 #include "HausdorffDistance.H"
+#include "Weight.H"
 #include "fixedValuePointPatchFields.H"
 
 #include <algorithm>
@@ -150,12 +151,18 @@ void Foam::rbfQuaternionMotionSolver::defaultSupportRadius
     (
         rbfq::MotionMethod::keywordsOf(settings.method).names
     );
+    // (logged for the weights that use it, not the Wendland ones, which
+    // scale with the largest wall distance)
     const bool weightDefault =
         !coeffDict().found("weightShapeParameter")
      && std::count
         (
             methodKeys.begin(), methodKeys.end(), "weightShapeParameter"
-        );
+        )
+     && !rbfq::Weight::New
+        (
+            settings.weight, settings.weightParameters
+        )->usesMaxDistance();
     if (!kernelDefault && !radiusDefault && !weightDefault)
     {
         return;

@@ -6,7 +6,8 @@
 #   - it runs; the log prints the defaults chosen: kernel WendlandC2,
 #     supportRadius the largest distance from a static boundary point to the
 #     moving patches, in the plane, and the hybrid's weightShapeParameter 2
-#     over the moving patches' extent; both equal the same quantities
+#     over the moving patches' extent (not logged for rbf or a Wendland
+#     weight, which do not use it); both equal the same quantities
 #     computed here from the mesh points (python, by brute force);
 #   - pointDisplacement is written with every time: fixedValue on leaf and
 #     outer, empty on frontAndBack; checkMesh is clean at the end;
@@ -174,6 +175,25 @@ txt = open(case + '/1/pointDisplacement').read()
 types = dict(re.findall(r'\n\s*(\w+)\s*\{\s*type\s+(\w+);', txt))
 assert types == {'leaf': 'fixedValue', 'outer': 'symmetry', 'frontAndBack': 'empty'}, types
 PYEOF
+
+# The weight's default is logged only where it is used: not for rbf, nor
+# for a Wendland weight (scaled by the largest wall distance)
+for extra in "method rbf;" "weight WendlandC0;"
+do
+    name="minimalNoWeight$(echo "$extra" | tr -dc 'A-Za-z0-9')"
+    dir="$(minimalCase "$name" "$turning
+    $extra")"
+    foamDictionary "$dir/system/controlDict" -entry endTime -set 1 > /dev/null
+    if (cd "$dir" && moveDynamicMesh > log.moveDynamicMesh 2>&1) \
+    && grep -q "rbfQuaternion: kernel WendlandC2 (default), supportRadius 11.20" "$dir/log.moveDynamicMesh" \
+    && ! grep -q "weightShapeParameter" "$dir/log.moveDynamicMesh"
+    then
+        pass "$extra: defaults logged without a weightShapeParameter"
+    else
+        fail "$extra: the defaults' log line (see $dir/log.moveDynamicMesh)"
+        grep "rbfQuaternion: kernel" "$dir/log.moveDynamicMesh"
+    fi
+done
 
 # Bad input: a FatalIOError, no time directory
 badCase()
