@@ -61,12 +61,15 @@ def settings():
                   "RBF, Wendland %s, Rs %s" % (k[-2:], rs),
                   ["method", "rbf", "kernel", k, "supportRadius", rs], thesis))
     c2 = ["kernel", "WendlandC2", "supportRadius", "40"]
+    # The weight as measured (the default was 1 then; it is now 2 over the
+    # moving patches' extent, 0.12 here)
+    w1 = ["weightShapeParameter", "1"]
     s.append(("hyb-thesis", "hybrid",
               "Hybrid (hybridBlend thesis), Wendland C2 Rs 40, Gaussian weight",
-              ["method", "hybrid", "hybridBlend", "thesis"] + c2, 4))
+              ["method", "hybrid", "hybridBlend", "thesis"] + c2 + w1, 4))
     s.append(("hyb-ga", "new",
               "Hybrid (hybridBlend gapAware), Wendland C2 Rs 40, Gaussian weight",
-              ["method", "hybrid", "hybridBlend", "gapAware"] + c2, None))
+              ["method", "hybrid", "hybridBlend", "gapAware"] + c2 + w1, None))
     s.append(("rmr-c2-40", "new", "rigidMotionRbf, Wendland C2 Rs 40 (the tutorial's)",
               ["method", "rigidMotionRbf"] + c2, None))
     s.append(("rmr-c0-40", "new", "rigidMotionRbf, Wendland C0 Rs 40",
@@ -231,7 +234,8 @@ def write_table(path, runs, todo, cap, scale, size, quick, seconds):
       "defaults otherwise, among them the data reduction (`reduction auto`) and "
       "`maxConditionNumber 1e12`. *centres*: the RBF centres of its set-up, of "
       "the mesh's %d boundary points (fewer: the reduction chose them). The hybrid "
-      "rows use the default weight (Gaussian, weightShapeParameter 1); "
+      "rows use the Gaussian weight with weightShapeParameter 1 (the default "
+      "when measured); "
       "*hybridBlend thesis* is the thesis's blend, set explicitly (the "
       "library's default is `gapAware`). rigidMotionRbf and the gapAware hybrid "
       "are not in the thesis." % size["boundary"])
