@@ -575,7 +575,8 @@ class rbfQuaternionMotionSolver
                 const IOobject::readOption r = IOobject::NO_READ
             );
 
-            //- Has the start time a pointDisplacement file?
+            //- Has the start time a pointDisplacement file (collective;
+            //  FatalError if only some processors have one)?
             static bool displacementFileFound(const polyMesh& mesh);
 
             //- The start time's pointDisplacement: read if there is a

@@ -58,8 +58,19 @@ bool Foam::rbfQuaternionMotionSolver::displacementFileFound
     const polyMesh& mesh
 )
 {
-    return displacementIO(mesh, IOobject::MUST_READ)
-        .typeHeaderOk<pointVectorField>(true);
+    // Collective: every processor reads, or every processor builds
+    IOobject io(displacementIO(mesh, IOobject::MUST_READ));
+    const bool here = io.typeHeaderOk<pointVectorField>(true);
+    const bool anywhere = returnReduce(here, orOp<bool>());
+    if (anywhere && !here)
+    {
+        FatalErrorInFunction
+            << "rbfQuaternion: " << io.objectPath() << " is missing on this"
+            << " processor but present on others: decompose it with the"
+            << " case (decomposePar), or remove it everywhere." << nl
+            << exit(FatalError);
+    }
+    return anywhere;
 }
 
 

@@ -12,7 +12,8 @@
 #   - pointDisplacement is written with every time: fixedValue on leaf and
 #     outer, empty on frontAndBack; checkMesh is clean at the end;
 #   - 2 processors give the serial points (relative 1e-9) and the same
-#     radius; a restart from time 2 (it reads the written pointDisplacement)
+#     radius (a pointDisplacement file on one processor only is a
+#     FatalError); a restart from time 2 (it reads the written pointDisplacement)
 #     gives the uninterrupted run's points and radius;
 #   - without static patches (outer made a symmetry patch) the radius falls
 #     back to the largest distance from any mesh point to the leaf, and
@@ -119,6 +120,21 @@ then
     pass "2 processors: run, pointDisplacement written and reconstructed"
 else
     fail "parallel run (see $parallel/log.*)"; tail -20 "$parallel/log.moveDynamicMesh"
+fi
+
+# pointDisplacement on one processor only: a FatalError, nothing written
+partial="$(minimalCase minimalPartial "$turning")"
+if (cd "$partial" && decomposePar > log.decomposePar 2>&1) \
+&& mkdir -p "$partial/processor0/0" \
+&& cp "$parallel/processor0/1/pointDisplacement" "$partial/processor0/0/" \
+&& ! moveParallel "$partial" log.moveDynamicMesh \
+&& grep -q "pointDisplacement\" is missing on this processor but present on others" "$partial/log.moveDynamicMesh" \
+&& ! ls -d "$partial"/processor*/[1-9]* > /dev/null 2>&1
+then
+    pass "pointDisplacement on one processor only: FatalError, no time directory"
+else
+    fail "pointDisplacement on one processor only (see $partial/log.moveDynamicMesh)"
+    grep -A4 "FOAM FATAL" "$partial/log.moveDynamicMesh" | head -8
 fi
 
 # Restart from time 2, which has the written pointDisplacement
