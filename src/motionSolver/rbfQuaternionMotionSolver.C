@@ -88,7 +88,12 @@ Foam::rbfQuaternionMotionSolver::curPoints() const
     (
         points0() + pointDisplacement_.primitiveField()
     );
-    twoDCorrectPoints(tcurPoints.ref());
+    // (a wedge mesh's points are on their planes already: OpenFOAM's
+    // correction assumes the axis through the coordinate origin)
+    if (!wedge_.active())
+    {
+        twoDCorrectPoints(tcurPoints.ref());
+    }
     return tcurPoints;
 }
 

@@ -67,9 +67,25 @@ Description
     Constraint patches: the points of symmetryPlane and symmetry patches
     slide in their planes (their displacement is projected); with exactly
     one symmetryPlane patch the centres are mirrored across it too, so that
-    a half-model moves as the whole model would.  Wedge meshes, cyclic and
-    other coupled patches, and static patches with slip conditions are
-    refused with an error naming the patch.
+    a half-model moves as the whole model would.  Cyclic and other coupled
+    patches, and static patches with slip conditions are refused with an
+    error naming the patch.
+
+    Axisymmetric (wedge) meshes (one pair of wedge patches) are moved in
+    the meridional plane (rbfq::WedgeFrame): the axis is where the two
+    wedge planes meet, every point maps to the one-cell-thick slab (a, r,
+    R phi) (axial coordinate, radius, angle about the axis), the 2D path
+    moves the slab (rotations about its normal, i.e. in the meridional
+    plane), and every point takes its new (a, r) at its own angle: the
+    points of the wedge planes stay on them and the points on the axis
+    (closer than 1e-6 of the domain) on it, to round-off.  A moving patch
+    may translate along the axis, turn about it (which moves no point: the
+    mesh is the same) and deform in the meridional plane; a
+    solidBodyMotionFunction that moves the axis (a rotation about another
+    axis, a translation off it) or a condition that moves points off
+    their wedge planes is a FatalIOError naming the patch, at the first
+    step that does, before anything is written.  shapeRepair is not
+    available on wedge meshes.
 
     Data reduction (thesis section 2.3, after Rendall and Allen): with many
     boundary points, not every one is a centre.  At the first motion the
@@ -193,6 +209,12 @@ Usage
         maxCells      | a larger region is not repaired (a warning) | label | no | 100000
     \endtable
 
+    Wedge meshes need nothing in the dictionary: the solver finds the
+    wedge pair and its axis (logged: "axisymmetric (wedge) mesh: patches
+    'back' and 'front', axis ... through ..."); give the moving patches
+    motions along the axis (e.g. linearMotion with velocity along it) or
+    meridional deformations (tutorials/axisymmetricCone).
+
     Patches: movingPatches (its keys or its list) and staticPatches take
     patch names, patch groups (e.g. wall) and quoted regular expressions
     ("flap.*"), as OpenFOAM's own patch lists do.  A group or a pattern
@@ -280,6 +302,7 @@ SourceFiles
 #include "BoundaryCentres.H"
 #include "MirrorPlane.H"
 #include "MotionPlane.H"
+#include "WedgeFrame.H"
 #include "ShapeOptimiser.H"
 
 #include <memory>
@@ -388,6 +411,18 @@ class rbfQuaternionMotionSolver
         //  <time>/uniform/rbfQuaternionState and read back on a restart;
         //  unset for methods without a state
         autoPtr<IOdictionary> state_;
+
+        // Axisymmetric (wedge) meshes (rbfQuaternionMotionSolverWedge.C)
+
+            //- The wedge's meridional frame (inactive: no wedge)
+            rbfq::WedgeFrame wedge_;
+
+            //- The reference points in the slab (a, r, R phi) of a wedge
+            //  mesh (empty otherwise): what the core sees
+            pointField slabPoints0_;
+
+            //- A wedge mesh's extent (the scale of its tolerances)
+            scalar wedgeScale_ = 0;
 
         //- One step's motion of the moving patches
         struct BoundaryMotion
@@ -531,6 +566,46 @@ class rbfQuaternionMotionSolver
 
             //- Copy the method's state into state_ (written with the time)
             void storeState();
+
+        // Axisymmetric (wedge) meshes (rbfQuaternionMotionSolverWedge.C)
+
+            //- Find the wedge pair and its axis: false without wedge
+            //  patches; FatalError for other than one pair, inconsistent
+            //  axes, or shapeRepair
+            bool findWedge();
+
+            //- The reference points as the core sees them: points0(), or a
+            //  wedge mesh's slab points
+            const pointField& refPoints0() const;
+
+            //- FatalIOError (naming the patch) if moving patch m's
+            //  solid-body motion now moves the wedge's axis
+            void checkWedgeMotion(const label m) const;
+
+            //- Moving patch m's local displacements as slab displacements
+            //  (da, dr, 0), after checking they keep the wedge planes and
+            //  the axis (FatalIOError naming the patch)
+            vectorField wedgeSlabDisplacement
+            (
+                const label m,
+                const vectorField& localDisp
+            ) const;
+
+            //- The slab displacements of the given points in disp put back
+            //  at each point's own angle
+            void wedgeToPhysical
+            (
+                const labelUList& pointIDs,
+                vectorField& disp
+            ) const;
+
+            //- Moving patch m's local displacements reduced to their
+            //  meridional parts (da, dr) at each point's own angle
+            void wedgeBoundaryDisplacement
+            (
+                const label m,
+                vectorField& localDisp
+            ) const;
 
         // Per step (rbfQuaternionMotionSolverStep.C)
 

@@ -5,7 +5,7 @@ License
     GNU General Public License version 3 or later.
 
 Description
-    Boundary constraints: the patches this solver refuses (wedge, cyclic and
+    Boundary constraints: the patches this solver refuses (cyclic and
     other coupled patches), the free points of symmetryPlane and symmetry
     patches that slide in their planes (their projections), and the
     symmetry plane the centres are mirrored across.  Further constraints
@@ -32,16 +32,6 @@ void Foam::rbfQuaternionMotionSolver::checkConstraintPatches() const
     // Patches whose points this solver cannot move consistently
     for (const polyPatch& pp : mesh().boundaryMesh())
     {
-        if (isA<wedgePolyPatch>(pp))
-        {
-            FatalErrorInFunction
-                << "rbfQuaternion: patch '" << pp.name() << "' is a wedge:"
-                << " axisymmetric (wedge) meshes are not supported (their"
-                << " points would have to turn with the wedge, not stay in"
-                << " a plane)." << nl
-                << "Use a 3D mesh, or a one-cell-thick 2D mesh with empty"
-                << " front and back." << nl << exit(FatalError);
-        }
         if (isA<coupledPolyPatch>(pp) && !isA<processorPolyPatch>(pp))
         {
             FatalErrorInFunction
@@ -92,7 +82,21 @@ void Foam::rbfQuaternionMotionSolver::findSlidingPoints
         {
             if (!onBoundary[mp[i]])
             {
-                normals[mp[i]].push_back(tn()[i]/max(mag(tn()[i]), VSMALL));
+                // A wedge mesh slides in the slab: the meridional normal
+                const vector n
+                (
+                    wedge_.active()
+                  ? rbfqConvert::toVector
+                    (
+                        wedge_.meridional
+                        (
+                            rbfqConvert::toVec3(points0()[mp[i]]),
+                            rbfqConvert::toVec3(tn()[i])
+                        )
+                    )
+                  : tn()[i]
+                );
+                normals[mp[i]].push_back(n/max(mag(n), VSMALL));
             }
         }
     }

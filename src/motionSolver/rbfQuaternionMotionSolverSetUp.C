@@ -55,7 +55,13 @@ void Foam::rbfQuaternionMotionSolver::setUp()
 void Foam::rbfQuaternionMotionSolver::findPlane()
 {
     emptyDir_ = -1;
-    if (mesh().nSolutionD() == 2)
+    if (findWedge())
+    {
+        // Axisymmetric: the 2D path moves the slab (a, r, R phi), its z
+        // the angle (rbfQuaternionMotionSolverWedge.C)
+        emptyDir_ = 2;
+    }
+    else if (mesh().nSolutionD() == 2)
     {
         const Vector<label>& solD = mesh().solutionD();
         for (direction d = 0; d < vector::nComponents; ++d)
@@ -94,7 +100,7 @@ void Foam::rbfQuaternionMotionSolver::gatherMovingPatches
 
         List<pointField> procPoints(nProcs);
         List<faceList> procFaces(nProcs);
-        procPoints[myProc] = pointField(points0(), pp.meshPoints());
+        procPoints[myProc] = pointField(refPoints0(), pp.meshPoints());
         procFaces[myProc] = pp.localFaces();
         Pstream::gatherList(procPoints);
         Pstream::scatterList(procPoints);
@@ -178,7 +184,7 @@ void Foam::rbfQuaternionMotionSolver::collectCentres(const scalar mergeTol)
             const polyPatch& pp = pbm[staticPatchIDs_[s]];
             const rbfq::PointArray local
             (
-                rbfqConvert::toArray(pointField(points0(), pp.meshPoints()))
+                rbfqConvert::toArray(pointField(refPoints0(), pp.meshPoints()))
             );
             const std::vector<double> h
             (
@@ -189,7 +195,7 @@ void Foam::rbfQuaternionMotionSolver::collectCentres(const scalar mergeTol)
             );
             forAll(pp.meshPoints(), i)
             {
-                pts.append(points0()[pp.meshPoints()[i]]);
+                pts.append(refPoints0()[pp.meshPoints()[i]]);
                 hs.append(h[i]);
             }
         }
@@ -261,7 +267,7 @@ rbfq::PointArray Foam::rbfQuaternionMotionSolver::findFreePoints()
     keyed.reserve(freePoints_.size());
     forAll(freePoints_, i)
     {
-        const point p(project(points0()[freePoints_[i]]));
+        const point p(project(refPoints0()[freePoints_[i]]));
         keyed.push_back(std::make_tuple(p.x(), p.y(), p.z(), label(i)));
     }
     std::sort(keyed.begin(), keyed.end());

@@ -75,7 +75,7 @@ rbfq::PointArray Foam::rbfQuaternionMotionSolver::surfaceDisplacement
 {
     rbfq::PointArray disp;
     bool finite = true;
-    if (patchMotions_.set(m))
+    if (patchMotions_.set(m) && !wedge_.active())
     {
         // A solid-body motion moves the gathered surface directly
         const tmp<pointField> tsp(rbfqConvert::toField(surfaces_[m].points()));
@@ -88,7 +88,9 @@ rbfq::PointArray Foam::rbfQuaternionMotionSolver::surfaceDisplacement
     {
         // A condition's values are local: gather them
         List<pointField> procDisp(Pstream::nProcs());
-        procDisp[Pstream::myProcNo()] = localDisp;
+        // (on a wedge mesh as slab displacements: Wedge.C)
+        procDisp[Pstream::myProcNo()] =
+            wedge_.active() ? wedgeSlabDisplacement(m, localDisp) : localDisp;
         Pstream::gatherList(procDisp);
         Pstream::scatterList(procDisp);
 
@@ -223,6 +225,12 @@ void Foam::rbfQuaternionMotionSolver::moveFreePoints
         vector& v = disp[slidingPoints_[k]];
         v = slidingProjections_[k] & v;
     }
+
+    // A wedge mesh's slab displacements at each point's own angle
+    if (wedge_.active())
+    {
+        wedgeToPhysical(freePoints_, disp);
+    }
 }
 
 
@@ -250,7 +258,11 @@ void Foam::rbfQuaternionMotionSolver::setBoundaryValues
     {
         const label patchi = movingPatchIDs_[m];
         vectorField& pd = localDisp[m];
-        if (emptyDir_ >= 0)
+        if (wedge_.active())
+        {
+            wedgeBoundaryDisplacement(m, pd);
+        }
+        else if (emptyDir_ >= 0)
         {
             pd.replace(emptyDir_, scalar(0));
         }

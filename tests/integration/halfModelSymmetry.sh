@@ -9,7 +9,8 @@
 #     the plane's interior points do move (they slide, they are not held);
 #   - the body is exactly where the rigid rotation puts it;
 #   - 2 processors give the serial points (relative 1e-9).
-# Also: a wedge (axisymmetric) mesh is refused with a clear error.
+# Also: on a wedge (axisymmetric) mesh a rotation about the wedge's own axis
+# moves no point (it changes no point's axial coordinate and radius).
 #------------------------------------------------------------------------------
 # shellcheck disable=SC1091
 . "$(dirname "$0")/testFunctions"
@@ -106,9 +107,10 @@ else
     fail "parallel run (see $parallel)"
 fi
 
-# A wedge (axisymmetric) mesh is refused at start-up, naming the patch, and
-# nothing is written: an annular sector of 5 degrees (blockMesh), its inner
-# wall moving
+# A wedge (axisymmetric) mesh, an annular sector of 5 degrees (blockMesh,
+# vertices with 17 digits), its inner wall turning about the wedge's own
+# axis: accepted, and no point moves (the spin changes no point's axial coordinate and radius; see
+# wedgeAxisymmetric.sh for the wedge tests themselves)
 wedge="$RBFQ_TEST_DIR/half_wedge"
 rm -rf "$wedge"
 cp -r "$RBFQ_TOP/tests/integration/cases/halfBox3D" "$wedge"
@@ -119,11 +121,11 @@ cp -r "$RBFQ_TOP/tests/integration/cases/halfBox3D" "$wedge"
 FoamFile { version 2.0; format ascii; class dictionary; object blockMeshDict; }
 vertices
 (
-    (0 $(awk "BEGIN{print 0.5*$c}") $(awk "BEGIN{print -0.5*$s}"))
-    (1 $(awk "BEGIN{print 0.5*$c}") $(awk "BEGIN{print -0.5*$s}"))
+    (0 $(awk "BEGIN{printf \"%.17g\", 0.5*$c}") $(awk "BEGIN{printf \"%.17g\", -0.5*$s}"))
+    (1 $(awk "BEGIN{printf \"%.17g\", 0.5*$c}") $(awk "BEGIN{printf \"%.17g\", -0.5*$s}"))
     (1 $c -$s) (0 $c -$s)
-    (0 $(awk "BEGIN{print 0.5*$c}") $(awk "BEGIN{print 0.5*$s}"))
-    (1 $(awk "BEGIN{print 0.5*$c}") $(awk "BEGIN{print 0.5*$s}"))
+    (0 $(awk "BEGIN{printf \"%.17g\", 0.5*$c}") $(awk "BEGIN{printf \"%.17g\", 0.5*$s}"))
+    (1 $(awk "BEGIN{printf \"%.17g\", 0.5*$c}") $(awk "BEGIN{printf \"%.17g\", 0.5*$s}"))
     (1 $c $s) (0 $c $s)
 );
 blocks ( hex (0 1 2 3 4 5 6 7) (6 4 1) simpleGrading (1 1 1) );
@@ -143,13 +145,21 @@ EOW
         -set "(1 0 0)" constant/dynamicMeshDict > /dev/null
     moveDynamicMesh > log.moveDynamicMesh 2>&1
 )
-if grep -q "patch 'front' is a wedge" "$wedge/log.moveDynamicMesh" \
-&& grep -q "not supported" "$wedge/log.moveDynamicMesh" \
-&& [ ! -d "$wedge/2" ]
+if grep -q "axisymmetric (wedge) mesh: patches 'front' and 'back'" "$wedge/log.moveDynamicMesh" \
+&& [ -d "$wedge/10" ] \
+&& PYTHONPATH="$RBFQ_TOP/tests/integration" /usr/bin/python3 - "$wedge" <<'PYEOF'
+import sys
+from foamPoints import read_points, max_difference
+s0 = read_points(sys.argv[1] + '/constant/polyMesh/points')
+s = read_points(sys.argv[1] + '/10/polyMesh/points')
+d = max_difference(s0, s)
+print('  wedge mesh, spin about its own axis: max point motion %.2e' % d)
+assert d < 1e-12
+PYEOF
 then
-    pass "wedge mesh refused, naming the patch; nothing written"
+    pass "wedge mesh: a spin about the wedge's axis moves no point"
 else
-    fail "wedge mesh not refused clearly (see $wedge/log.moveDynamicMesh)"
+    fail "wedge mesh with a spin about its axis (see $wedge/log.moveDynamicMesh)"
     grep -A4 "FATAL" "$wedge/log.moveDynamicMesh" | head -6
 fi
 
