@@ -181,10 +181,18 @@ void Foam::rbfQuaternionMotionSolver::findMirrorPlane()
             << " centres are not mirrored (only with one); the points of"
             << " each plane slide in it" << endl;
     }
-    mirror_ = rbfq::MirrorPlane
-    (
-        rbfqConvert::toVec3(normal), rbfqConvert::toVec3(origin)
-    );
+    rbfq::Vec3 n3(rbfqConvert::toVec3(normal));
+    rbfq::Vec3 o3(rbfqConvert::toVec3(origin));
+    if (wedge_.active() && mag(normal) > 0)
+    {
+        // A wedge mesh is mirrored in its slab: the plane's meridional
+        // section (a plane of a wedge mesh that is not a wedge contains
+        // the angle's direction, e.g. perpendicular to the axis)
+        n3 = wedge_.meridional(o3, n3).normalized();
+        o3 = wedge_.toSlab(o3);
+        o3[2] = 0;
+    }
+    mirror_ = rbfq::MirrorPlane(n3, o3);
 }
 
 // ************************************************************************* //

@@ -15,7 +15,9 @@
 #   - bad input: a rotation about the y axis (not the wedge's axis) and a
 #     translation off the axis are FatalIOErrors naming the patch and the
 #     solidBodyMotionFunction, with no time directory written; a rotation
-#     about the wedge's own axis is accepted and moves no point.
+#     about the wedge's own axis is accepted and moves no point;
+#   - a symmetryPlane across the axis (the outlet): the centres are
+#     mirrored across it in the meridional plane, its points slide in it.
 #------------------------------------------------------------------------------
 # shellcheck disable=SC1091
 . "$(dirname "$0")/testFunctions"
@@ -178,6 +180,36 @@ badMotion tiltY "{ solidBodyMotionFunction rotatingMotion; origin (0 0 0); axis 
     "a rotation about the y axis"
 badMotion offAxis "{ solidBodyMotionFunction linearMotion; velocity (0.2 0.1 0); }" \
     "a translation off the axis"
+
+# A symmetryPlane across the axis (the outlet, x = 6): its points stay in
+# it, and the centres are mirrored across it in the meridional plane (the
+# set-up has about twice the centres).  (The axial translation gives no
+# radial motion anywhere: the plane's points stay where they are.)
+sym="$(wedgeCase wedge_symmetryPlane)"
+(
+    cd "$sym" || exit 1
+    foamDictionary -entry entry0/outlet/type -set symmetryPlane constant/polyMesh/boundary &&
+    foamDictionary -entry boundaryField/outlet -set "{ type symmetryPlane; }" 0/pointDisplacement &&
+    foamDictionary -entry rbfQuaternionCoeffs/staticPatches -set "(inlet tube)" constant/dynamicMeshDict &&
+    moveDynamicMesh > log.moveDynamicMesh 2>&1
+) > /dev/null 2>&1
+nc() { sed -n 's/.*set-up: \([0-9]*\) centres.*/\1/p' "$1/log.moveDynamicMesh"; }
+if [ -d "$sym/0.5" ] && [ "$(nc "$sym")" -gt $(( $(nc "$RBFQ_TEST_DIR/wedge_rbf") * 3 / 2 )) ] \
+&& PYTHONPATH="$RBFQ_TOP/tests/integration" /usr/bin/python3 - "$sym" <<'PYEOF'
+import math, sys
+from foamPoints import read_points, patch_points
+x0 = read_points(sys.argv[1] + '/constant/polyMesh/points')
+x = read_points(sys.argv[1] + '/0.5/polyMesh/points')
+pts = patch_points(sys.argv[1], 'outlet')
+off = max(abs(x[i][0] - 6) for i in pts)
+print('  symmetryPlane outlet: %d points, max |x - 6| %.2e' % (len(pts), off))
+sys.exit(0 if len(pts) == 21 and off < 1e-12 else 1)
+PYEOF
+then
+    pass "symmetryPlane on a wedge mesh: centres mirrored, its points stay in it"
+else
+    fail "symmetryPlane on a wedge mesh (see $sym/log.moveDynamicMesh)"
+fi
 
 # A rotation about the wedge's own axis: accepted, no point moves
 spin="$(wedgeCase wedge_spin)"
