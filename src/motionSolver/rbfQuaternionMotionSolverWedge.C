@@ -21,6 +21,28 @@ Description
 #include "transformField.H"
 #include "SubField.H"
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- v for a message: components below tol (round-off) shown as 0
+Foam::vector tidy(const Foam::vector& v, const Foam::scalar tol)
+{
+    Foam::vector t(v);
+    for (Foam::direction d = 0; d < Foam::vector::nComponents; ++d)
+    {
+        if (Foam::mag(t[d]) < tol)
+        {
+            t[d] = 0;
+        }
+    }
+    return t;
+}
+
+} // End anonymous namespace
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 bool Foam::rbfQuaternionMotionSolver::findWedge()
@@ -149,8 +171,8 @@ bool Foam::rbfQuaternionMotionSolver::findWedge()
     }
     Info<< "rbfQuaternion: axisymmetric (wedge) mesh: patches '"
         << w0.name() << "' and '" << w1.name() << "', axis "
-        << rbfqConvert::toVector(wedge_.axis()) << " through "
-        << rbfqConvert::toVector(wedge_.origin()) << ", "
+        << tidy(rbfqConvert::toVector(wedge_.axis()), 1e-9) << " through "
+        << tidy(rbfqConvert::toVector(wedge_.origin()), 1e-9*L) << ", "
         << returnReduce(nAxis, sumOp<label>()) << " points on the axis;"
         << " moved in the meridional plane" << endl;
     return true;
@@ -170,6 +192,7 @@ void Foam::rbfQuaternionMotionSolver::checkWedgeMotion(const label m) const
     const scalar L = wedgeScale_;
     const vector o(rbfqConvert::toVector(wedge_.origin()));
     const vector e(rbfqConvert::toVector(wedge_.axis()));
+    const vector oShown(tidy(o, 1e-9*L)), eShown(tidy(e, 1e-9));
     pointField ends(3, o);
     ends[1] += L*e;
     ends[2] += L*rbfqConvert::toVector(wedge_.e1());
@@ -199,12 +222,12 @@ void Foam::rbfQuaternionMotionSolver::checkWedgeMotion(const label m) const
             << "rbfQuaternion: at time " << mesh().time().timeName()
             << " the solidBodyMotionFunction of moving patch '"
             << mesh().boundaryMesh()[movingPatchIDs_[m]].name()
-            << "' in 'movingPatches' moves the wedge's axis (" << e
-            << " through " << o << ") by " << departure << ": it would"
+            << "' in 'movingPatches' moves the wedge's axis (" << eShown
+            << " through " << oShown << ") by " << departure << ": it would"
             << " take the patch off the wedge planes." << nl
             << "On an axisymmetric (wedge) mesh a moving patch may translate"
             << " along the axis and rotate about it (e.g. linearMotion"
-            << " along " << e << "), or deform in the meridional plane"
+            << " along " << eShown << "), or deform in the meridional plane"
             << " (pointDisplacement)." << nl << exit(FatalIOError);
     }
 }
@@ -264,7 +287,8 @@ Foam::vectorField Foam::rbfQuaternionMotionSolver::wedgeSlabDisplacement
             << where << ")." << nl
             << "On an axisymmetric (wedge) mesh a moving patch may move in"
             << " the meridional plane only: along the axis "
-            << rbfqConvert::toVector(wedge_.axis()) << " and radially."
+            << tidy(rbfqConvert::toVector(wedge_.axis()), 1e-9)
+            << " and radially."
             << nl << exit(FatalIOError);
     }
 

@@ -15,7 +15,10 @@
 #   - bad input: a rotation about the y axis (not the wedge's axis) and a
 #     translation off the axis are FatalIOErrors naming the patch and the
 #     solidBodyMotionFunction, with no time directory written; a rotation
-#     about the wedge's own axis is accepted and moves no point;
+#     about the wedge's own axis is accepted and moves no point; a
+#     0/pointDisplacement condition along the axis moves the body as the
+#     dictionary's motion does, one with a component off the wedge planes
+#     is a FatalIOError naming the patch, with nothing written;
 #   - a symmetryPlane across the axis (the outlet): the centres are
 #     mirrored across it in the meridional plane, its points slide in it.
 #------------------------------------------------------------------------------
@@ -180,6 +183,42 @@ badMotion tiltY "{ solidBodyMotionFunction rotatingMotion; origin (0 0 0); axis 
     "a rotation about the y axis"
 badMotion offAxis "{ solidBodyMotionFunction linearMotion; velocity (0.2 0.1 0); }" \
     "a translation off the axis"
+
+# The motion from 0/pointDisplacement: along the axis it moves the body (its
+# axis points too); a condition that moves points off their wedge planes
+# is a FatalIOError naming the patch, with nothing written
+condCase()
+{
+    local dir
+    dir="$(wedgeCase "wedge_$1")" || return 1
+    (
+        cd "$dir" || exit 1
+        foamDictionary -entry rbfQuaternionCoeffs/movingPatches -set "(projectile)" \
+            constant/dynamicMeshDict &&
+        foamDictionary -entry boundaryField/projectile -set \
+            "{ type solidBodyMotionDisplacement; solidBodyMotionFunction linearMotion; velocity $2; value uniform (0 0 0); }" \
+            0/pointDisplacement &&
+        moveDynamicMesh > log.moveDynamicMesh 2>&1
+    ) > /dev/null 2>&1
+    echo "$dir"
+}
+cond="$(condCase condAxial "(1 0 0)")"
+if [ -d "$cond/0.5" ] && checkWedge "$cond" 0.5
+then
+    pass "a condition along the axis moves the body, planes and axis kept"
+else
+    fail "condition along the axis (see $cond/log.moveDynamicMesh)"
+fi
+cond="$(condCase condOff "(1 0 0.01)")"
+if grep -q "FOAM FATAL IO ERROR" "$cond/log.moveDynamicMesh" \
+&& grep -q "the condition of moving patch 'projectile' in pointDisplacement moves points off" "$cond/log.moveDynamicMesh" \
+&& [ -z "$(find "$cond" -maxdepth 1 -name '0.*' -print -quit)" ]
+then
+    pass "a condition off the wedge planes: FatalIOError naming the patch, nothing written"
+else
+    fail "condition off the wedge planes not refused clearly (see $cond/log.moveDynamicMesh)"
+    grep -A8 "FATAL" "$cond/log.moveDynamicMesh" | head -10
+fi
 
 # A symmetryPlane across the axis (the outlet, x = 6): its points stay in
 # it, and the centres are mirrored across it in the meridional plane (the
