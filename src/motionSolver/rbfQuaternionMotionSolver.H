@@ -84,8 +84,9 @@ Description
     solidBodyMotionFunction that moves the axis (a rotation about another
     axis, a translation off it) or a condition that moves points off
     their wedge planes is a FatalIOError naming the patch, at the first
-    step that does, before anything is written.  shapeRepair is not
-    available on wedge meshes.
+    step that does, before anything is written.  Symmetry patches of a
+    wedge mesh slide and mirror in the meridional plane (their normals'
+    meridional parts).  shapeRepair is not available on wedge meshes.
 
     Data reduction (thesis section 2.3, after Rendall and Allen): with many
     boundary points, not every one is a centre.  At the first motion the

@@ -157,6 +157,22 @@ else
     fail "restart (see $split)"
 fi
 
+# refused dir pattern what: a FatalIOError at the first step (time 0.05)
+# whose message has pattern, and no time directory written
+refused()
+{
+    if grep -q "FOAM FATAL IO ERROR" "$1/log.moveDynamicMesh" \
+    && grep -q "$2" "$1/log.moveDynamicMesh" \
+    && grep -q "rbfQuaternion: at time 0.05 " "$1/log.moveDynamicMesh" \
+    && [ -z "$(find "$1" -maxdepth 1 -name '0.*' -print -quit)" ]
+    then
+        pass "$3: FatalIOError at the first step naming the patch, no time directory written"
+    else
+        fail "$3 not refused clearly (see $1/log.moveDynamicMesh)"
+        grep -A8 "FATAL" "$1/log.moveDynamicMesh" | head -10
+    fi
+}
+
 # badMotion name motion what: a motion that leaves the wedge planes is a
 # FatalIOError naming the patch and its solidBodyMotionFunction; nothing
 # is written
@@ -167,17 +183,10 @@ badMotion()
     foamDictionary -entry rbfQuaternionCoeffs/movingPatches/projectile -set "$2" \
         "$dir/constant/dynamicMeshDict" > /dev/null 2>&1 || { fail "set $1"; return; }
     (cd "$dir" && moveDynamicMesh > log.moveDynamicMesh 2>&1)
-    if grep -q "FOAM FATAL IO ERROR" "$dir/log.moveDynamicMesh" \
-    && grep -q "solidBodyMotionFunction of moving patch 'projectile'" "$dir/log.moveDynamicMesh" \
-    && grep -q "off the wedge planes" "$dir/log.moveDynamicMesh" \
-    && grep -q "dynamicMeshDict" "$dir/log.moveDynamicMesh" \
-    && [ -z "$(find "$dir" -maxdepth 1 -name '0.*' -print -quit)" ]
-    then
-        pass "$3: FatalIOError naming the patch, no time directory written"
-    else
-        fail "$3 not refused clearly (see $dir/log.moveDynamicMesh)"
-        grep -A8 "FATAL" "$dir/log.moveDynamicMesh" | head -10
-    fi
+    grep -q "off the wedge planes" "$dir/log.moveDynamicMesh" \
+        && grep -q "dynamicMeshDict" "$dir/log.moveDynamicMesh" \
+        || fail "$3: the message does not say the motion leaves the planes, or the file"
+    refused "$dir" "solidBodyMotionFunction of moving patch 'projectile'" "$3"
 }
 badMotion tiltY "{ solidBodyMotionFunction rotatingMotion; origin (0 0 0); axis (0 1 0); omega 0.1; }" \
     "a rotation about the y axis"
@@ -210,15 +219,8 @@ else
     fail "condition along the axis (see $cond/log.moveDynamicMesh)"
 fi
 cond="$(condCase condOff "(1 0 0.01)")"
-if grep -q "FOAM FATAL IO ERROR" "$cond/log.moveDynamicMesh" \
-&& grep -q "the condition of moving patch 'projectile' in pointDisplacement moves points off" "$cond/log.moveDynamicMesh" \
-&& [ -z "$(find "$cond" -maxdepth 1 -name '0.*' -print -quit)" ]
-then
-    pass "a condition off the wedge planes: FatalIOError naming the patch, nothing written"
-else
-    fail "condition off the wedge planes not refused clearly (see $cond/log.moveDynamicMesh)"
-    grep -A8 "FATAL" "$cond/log.moveDynamicMesh" | head -10
-fi
+refused "$cond" "the condition of moving patch 'projectile' in pointDisplacement moves points off" \
+    "a condition off the wedge planes"
 
 # A symmetryPlane across the axis (the outlet, x = 6): its points stay in
 # it, and the centres are mirrored across it in the meridional plane (the
