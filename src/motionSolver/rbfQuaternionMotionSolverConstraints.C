@@ -5,7 +5,7 @@ License
     GNU General Public License version 3 or later.
 
 Description
-    Boundary constraints: the patches this solver refuses (wedge, cyclic and
+    Boundary constraints: the patches this solver refuses (cyclic and
     other coupled patches), the free points of symmetryPlane and symmetry
     patches that slide in their planes (their projections:
     rbfq::SlidingProjection), and the
@@ -34,16 +34,6 @@ void Foam::rbfQuaternionMotionSolver::checkConstraintPatches() const
     // Patches whose points this solver cannot move consistently
     for (const polyPatch& pp : mesh().boundaryMesh())
     {
-        if (isA<wedgePolyPatch>(pp))
-        {
-            FatalErrorInFunction
-                << "rbfQuaternion: patch '" << pp.name() << "' is a wedge:"
-                << " axisymmetric (wedge) meshes are not supported (their"
-                << " points would have to turn with the wedge, not stay in"
-                << " a plane)." << nl
-                << "Use a 3D mesh, or a one-cell-thick 2D mesh with empty"
-                << " front and back." << nl << exit(FatalError);
-        }
         if (isA<coupledPolyPatch>(pp) && !isA<processorPolyPatch>(pp))
         {
             FatalErrorInFunction
@@ -94,9 +84,23 @@ void Foam::rbfQuaternionMotionSolver::findSlidingPoints
         {
             if (!onBoundary[mp[i]])
             {
+                // A wedge mesh slides in the slab: the meridional normal
+                const vector n
+                (
+                    wedge_.active()
+                  ? rbfqConvert::toVector
+                    (
+                        wedge_.meridional
+                        (
+                            rbfqConvert::toVec3(points0()[mp[i]]),
+                            rbfqConvert::toVec3(tn()[i])
+                        )
+                    )
+                  : tn()[i]
+                );
                 normals[mp[i]].push_back
                 (
-                    rbfqConvert::toVec3(tn()[i]/max(mag(tn()[i]), VSMALL))
+                    rbfqConvert::toVec3(n/max(mag(n), VSMALL))
                 );
             }
         }
@@ -167,10 +171,18 @@ void Foam::rbfQuaternionMotionSolver::findMirrorPlane()
             << " centres are not mirrored (only with one); the points of"
             << " each plane slide in it" << endl;
     }
-    mirror_ = rbfq::MirrorPlane
-    (
-        rbfqConvert::toVec3(normal), rbfqConvert::toVec3(origin)
-    );
+    rbfq::Vec3 n3(rbfqConvert::toVec3(normal));
+    rbfq::Vec3 o3(rbfqConvert::toVec3(origin));
+    if (wedge_.active() && mag(normal) > 0)
+    {
+        // A wedge mesh is mirrored in its slab: the plane's meridional
+        // section (a plane of a wedge mesh that is not a wedge contains
+        // the angle's direction, e.g. perpendicular to the axis)
+        n3 = wedge_.meridional(o3, n3).normalized();
+        o3 = wedge_.toSlab(o3);
+        o3[2] = 0;
+    }
+    mirror_ = rbfq::MirrorPlane(n3, o3);
 }
 
 // ************************************************************************* //
