@@ -242,7 +242,15 @@ std::string Foam::rbfQuaternionMotionSolver::worstCellText
     {
         if (badCell[celli] != 0)
         {
-            const scalar ratio = cellVols[celli]/max(oldVols[celli], VSMALL);
+            // A cell already invalid before the step (checkMotion warn
+            // went on) has no ratio: it ranks first, as -GREAT (dividing
+            // by a vanishing volume would overflow)
+            const scalar ratio =
+            (
+                oldVols[celli] > VSMALL
+              ? cellVols[celli]/oldVols[celli]
+              : -GREAT
+            );
             const point& c = cellCtrs[celli];
             worstCell here;
             here[0] = ratio;
@@ -277,8 +285,17 @@ std::string Foam::rbfQuaternionMotionSolver::worstCellText
     rbfqCompat::broadcastList(dist);
 
     OStringStream os;
-    os  << "; the worst cell (moved volume " << sig(worst[0]).c_str()
-        << " of its volume before the step) is centred at ("
+    if (worst[0] > -GREAT)
+    {
+        os  << "; the worst cell (moved volume " << sig(worst[0]).c_str()
+            << " of its volume before the step) is centred at (";
+    }
+    else
+    {
+        os  << "; the worst cell (invalid before the step already) is"
+            << " centred at (";
+    }
+    os
         << sig(c.x() + 0.0, 4).c_str() << ' ' << sig(c.y() + 0.0, 4).c_str()
         << ' ' << sig(c.z() + 0.0, 4).c_str() << ')';
     // The two closest patches, closest first

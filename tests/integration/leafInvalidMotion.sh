@@ -11,6 +11,8 @@
 #     plane triangles, time before and at the first invalid step), its
 #     distances to the leaf and the circle (in the plane) those of the
 #     written points;
+#   - a cell already invalid before the step (warn went on) is named as such,
+#     not given a volume ratio against a non-positive volume;
 #   - on 2 processors the stop message is the serial one, word for word.
 #------------------------------------------------------------------------------
 # shellcheck disable=SC1091
@@ -50,6 +52,15 @@ else
     fail "warn: no warning for the invalid motion"; finish
 fi
 [ -d "$warnCase/70" ] && pass "warn: the run goes on to 70" || fail "warn: the run stopped"
+# A cell invalid at the step before has no volume ratio: the message says so
+# (it divided by VSMALL before, a garbage ratio or an overflow)
+next="$(grep -m1 "at time $((first + 1)) the motion gives an invalid mesh" \
+        "$warnCase/log.moveDynamicMesh")"
+case "$next" in
+    *"the worst cell (invalid before the step already)"*)
+        pass "warn: at time $((first + 1)) the worst cell is one invalid before the step" ;;
+    *) fail "warn: time $((first + 1)): '$next'" ;;
+esac
 
 (cd "$stopCase" && ./Allrun -coarse -angle 70 > log.Allrun 2>&1) \
     && fail "stop: Allrun succeeded"
