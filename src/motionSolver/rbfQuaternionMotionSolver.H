@@ -67,9 +67,22 @@ Description
     Constraint patches: the points of symmetryPlane and symmetry patches
     slide in their planes (their displacement is projected); with exactly
     one symmetryPlane patch the centres are mirrored across it too, so that
-    a half-model moves as the whole model would.  Wedge meshes, cyclic and
-    other coupled patches, and static patches with slip conditions are
-    refused with an error naming the patch.
+    a half-model moves as the whole model would.  Static patches whose
+    condition in pointDisplacement is slip or fixedNormalSlip slide: their
+    points are not centres, their interpolated displacement loses its
+    normal component (reference area-weighted point normals of the patch
+    gathered over all processors; fixedNormalSlip: its n, and only a zero
+    normal fixedValue), and on a curved patch the moved point is put back
+    on the reference patch's faces (rbfq::SlidingSurface: the closest point
+    of the faces' triangles); a point on two sliding patches slides along
+    their intersection (alternating projections), one also on a moving or
+    static patch follows that patch.  The normal motion taken out of the
+    slip points is interpolated into the domain (the motion's kernel, zero
+    at the centres; past 10000 points with a dense system it is left out,
+    with a warning), so the cells next to a slip wall share it as next to
+    a fixed wall.  Wedge meshes, and cyclic, cyclicAMI and other coupled
+    patches, are refused with an error naming the patch, its type and the
+    alternatives.
 
     Data reduction (thesis section 2.3, after Rendall and Allen): with many
     boundary points, not every one is a centre.  At the first motion the
@@ -159,7 +172,7 @@ Usage
     \table
         Property      | Description                         | Type | Reqd | Deflt
         movingPatches | dictionary patch -> motion, or list of patches (motion from pointDisplacement) | dict/wordRes | yes |
-        staticPatches | patches that do not move            | wordRes | no | all non-constraint patches not moving
+        staticPatches | patches that do not move (a slip or fixedNormalSlip one slides instead) | wordRes | no | all non-constraint patches not moving
         method        | rbf, hybrid or rigidMotionRbf       | word   | no  | hybrid
         kernel        | RBF kernel (see below)              | word   | yes |
         supportRadius | support radius of a compact kernel  | scalar | compact kernels |
@@ -264,6 +277,8 @@ SourceFiles
     rbfQuaternionMotionSolverState.C
     rbfQuaternionMotionSolverStep.C
     rbfQuaternionMotionSolverConstraints.C
+    rbfQuaternionMotionSolverSliding.C
+    rbfQuaternionMotionSolverSlidingCorrection.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -280,6 +295,8 @@ SourceFiles
 #include "BoundaryCentres.H"
 #include "MirrorPlane.H"
 #include "MotionPlane.H"
+#include "SlidingSurface.H"
+#include "RbfInterpolator.H"
 #include "ShapeOptimiser.H"
 
 #include <memory>
@@ -345,6 +362,33 @@ class rbfQuaternionMotionSolver
         //  move in (I - n n for one plane, t t along the line where two
         //  meet, 0 where three meet)
         List<tensor> slidingProjections_;
+
+        // Sliding patches (rbfQuaternionMotionSolverSliding.C)
+
+            //- Static patches whose condition in pointDisplacement is slip
+            //  or fixedNormalSlip: their points slide (not centres)
+            labelList slipPatchIDs_;
+
+            //- The reference surfaces of the curved sliding patches (slip,
+            //  symmetry), each gathered over all processors
+            std::vector<rbfq::SlidingSurface> slidingSurfaces_;
+
+            //- For each sliding point, the curved surfaces it is put back
+            //  on (indices into slidingSurfaces_; empty: planes only)
+            List<labelList> slidingPointSurfaces_;
+
+            //- The interpolation of the sliding points' corrections (their
+            //  normal motion taken out) into the domain: centres the
+            //  moving and static ones (value zero), then the sliding
+            //  points of all processors, sorted; unset: no sliding points
+            std::unique_ptr<rbfq::RbfInterpolator> slidingCorrection_;
+
+            //- The number of moving and static centres in it
+            label nSlidingCentres_ = 0;
+
+            //- For each sliding point, its row among the sliding centres
+            //  (-1: a symmetry patch's only, not corrected)
+            labelList slidingRow_;
 
         //- The core's computation
         std::unique_ptr<rbfq::MeshMotion> motion_;
@@ -523,6 +567,55 @@ class rbfQuaternionMotionSolver
             //- The symmetry plane to mirror the centres across, if there
             //  is exactly one symmetryPlane patch
             void findMirrorPlane();
+
+        // Sliding patches (rbfQuaternionMotionSolverSliding.C)
+
+            //- Move the static patches with a slip or fixedNormalSlip
+            //  condition to slipPatchIDs_
+            void readSlipPatches();
+
+            //- A fixedNormalSlip condition's unit n (FatalIOError if zero,
+            //  or if its fixedValue has a normal component)
+            vector fixedNormalSlipNormal(const label patchi) const;
+
+            //- A patch's reference surface gathered over all processors
+            //  and merged (map: per processor, local point -> merged)
+            rbfq::BoundarySurface gatheredPatch
+            (
+                const polyPatch& pp,
+                const scalar mergeTol,
+                std::vector<std::vector<int>>& map
+            ) const;
+
+            //- The tolerance of merging a gathered patch's points
+            scalar slidingMergeTolerance() const;
+
+            //- The reference unit normals of a sliding patch at every mesh
+            //  point (zero off the patch, parallel-consistent); surfacei:
+            //  its entry of slidingSurfaces_ if curved, else -1
+            tmp<vectorField> slidingNormals(const label patchi, label& surfacei);
+
+            //- Put the sliding points of curved patches back on their
+            //  reference surfaces
+            void slideOnSurfaces(vectorField& disp) const;
+
+            //- Set up the correction of the sliding points' normal motion
+            //  (slidingCorrection_), after the motion's set-up
+            //  (rbfQuaternionMotionSolverSlidingCorrection.C)
+            void setUpSlidingCorrection();
+
+            //- Slide the sliding points (their normal motion out, back on
+            //  curved surfaces) and carry the change into the domain
+            //  (rbfQuaternionMotionSolverSlidingCorrection.C)
+            void slidePoints(vectorField& disp);
+
+            //- The set-up's line on the sliding points, per patch
+            void logSliding
+            (
+                const labelList& patchCounts,
+                const labelList& patchSurface,
+                const label nMultiple
+            ) const;
 
         // State (rbfQuaternionMotionSolverState.C)
 

@@ -6,21 +6,22 @@ License
 
 Description
     Boundary constraints: the patches this solver refuses (wedge, cyclic and
-    other coupled patches), the free points of symmetryPlane and symmetry
-    patches that slide in their planes (their projections), and the
-    symmetry plane the centres are mirrored across.  Further constraints
-    on the boundary (wedges, slip patches) belong here.
+    other coupled patches), the free points of sliding patches
+    (symmetryPlane, symmetry, and slip or fixedNormalSlip conditions: their
+    projections and surfaces, from rbfQuaternionMotionSolverSliding.C), and
+    the symmetry plane the centres are mirrored across.
 
 \*---------------------------------------------------------------------------*/
 
 #include "rbfQuaternionMotionSolver.H"
 #include "rbfqFoamConvert.H"
+#include "rbfqFoamCompat.H"
 #include "wedgePolyPatch.H"
 #include "symmetryPlanePolyPatch.H"
 #include "symmetryPolyPatch.H"
 #include "coupledPolyPatch.H"
 #include "processorPolyPatch.H"
-#include "PatchTools.H"
+#include "syncTools.H"
 
 #include <map>
 #include <vector>
@@ -46,11 +47,16 @@ void Foam::rbfQuaternionMotionSolver::checkConstraintPatches() const
         {
             FatalErrorInFunction
                 << "rbfQuaternion: patch '" << pp.name() << "' is of coupled"
-                << " type " << pp.type() << ": cyclic and other coupled"
-                << " patches are not supported (the points of their two"
-                << " sides would move differently)." << nl
-                << "Make its points a static patch, or use another motion"
-                << " solver for this mesh." << nl << exit(FatalError);
+                << " type " << pp.type() << ": cyclic, cyclicAMI and other"
+                << " coupled patches (but processor) are not supported (the"
+                << " points of a pair's two sides would get different"
+                << " displacements)." << nl
+                << "Make the two sides ordinary patches (createPatch, or"
+                << " the mesh generator) that are static (fixedValue in "
+                << pointDisplacement_.name() << ") or slide (slip in "
+                << pointDisplacement_.name() << "), or use another motion"
+                << " solver (e.g. displacementLaplacian) for this mesh."
+                << nl << exit(FatalError);
         }
     }
 }
@@ -63,75 +69,89 @@ void Foam::rbfQuaternionMotionSolver::findSlidingPoints
 {
     const polyBoundaryMesh& pbm = mesh().boundaryMesh();
 
-    // Free points on symmetry patches: the normals of the planes they must
-    // stay in
-    std::map<label, std::vector<vector>> normals;
+    // A point that any processor holds on a moving or static patch follows
+    // that patch
+    boolList held(onBoundary);
+    syncTools::syncPointList(mesh(), held, orEqOp<bool>(), false);
+
+    // Free points on sliding patches (symmetryPlane, symmetry, and those
+    // with slip or fixedNormalSlip conditions, Sliding.C): the normals of
+    // the planes they must stay in, the curved surfaces they stay on
+    std::map<label, std::vector<rbfq::Vec3>> normals;
+    std::map<label, std::vector<label>> surfaces;
+    slidingSurfaces_.clear();
+    labelList patchCount(pbm.size(), 0);
+    labelList patchSurface(pbm.size(), -1);
+    const auto masters = syncTools::getMasterPoints(mesh());
     forAll(pbm, patchi)
     {
         const polyPatch& pp = pbm[patchi];
-        const bool plane = isA<symmetryPlanePolyPatch>(pp);
-        if (!plane && !isA<symmetryPolyPatch>(pp))
+        if
+        (
+            !isA<symmetryPlanePolyPatch>(pp) && !isA<symmetryPolyPatch>(pp)
+         && !slipPatchIDs_.found(patchi)
+        )
         {
             continue;
         }
-        const labelList& mp = pp.meshPoints();
-        // Parallel-consistent point normals (for symmetryPlane the plane's)
-        const tmp<pointField> tn
-        (
-            plane
-          ? tmp<pointField>
-            (
-                new pointField
-                (
-                    mp.size(), refCast<const symmetryPlanePolyPatch>(pp).n()
-                )
-            )
-          : PatchTools::pointNormals(mesh(), pp)
-        );
-        forAll(mp, i)
+        // Parallel-consistent normals of the reference patch, zero off it
+        const tmp<vectorField> tn(slidingNormals(patchi, patchSurface[patchi]));
+        forAll(tn(), pointi)
         {
-            if (!onBoundary[mp[i]])
+            if (held[pointi] || magSqr(tn()[pointi]) == 0)
             {
-                normals[mp[i]].push_back(tn()[i]/max(mag(tn()[i]), VSMALL));
+                continue;
+            }
+            normals[pointi].push_back(rbfqConvert::toVec3(tn()[pointi]));
+            if (patchSurface[patchi] >= 0)
+            {
+                surfaces[pointi].push_back(patchSurface[patchi]);
+            }
+            if (masters.test(pointi))
+            {
+                ++patchCount[patchi];
             }
         }
     }
 
     slidingPoints_.setSize(label(normals.size()));
     slidingProjections_.setSize(label(normals.size()));
+    slidingPointSurfaces_.setSize(label(normals.size()));
     label k = 0;
+    label nMultiple = 0;
     for (const auto& pn : normals)
     {
-        // Independent normals (Gram-Schmidt)
-        std::vector<vector> basis;
-        for (const vector& n : pn.second)
+        const Eigen::Matrix3d P =
+            rbfq::SlidingSurface::slidingProjection(pn.second);
+        tensor& T = slidingProjections_[k];
+        for (direction c = 0; c < 9; ++c)
         {
-            vector r(n);
-            for (const vector& b : basis)
-            {
-                r -= (r & b)*b;
-            }
-            if (mag(r) > 1e-3)
-            {
-                basis.push_back(r/mag(r));
-            }
-        }
-        tensor P(tensor::I);
-        for (const vector& b : basis)
-        {
-            P -= b*b;
+            T[c] = P(c/3, c%3);
         }
         slidingPoints_[k] = pn.first;
-        slidingProjections_[k] = P;
+        const auto s = surfaces.find(pn.first);
+        labelList& on = slidingPointSurfaces_[k];
+        on.clear();
+        if (s != surfaces.end())
+        {
+            for (const label si : s->second)
+            {
+                on.append(si);
+            }
+        }
+        if (pn.second.size() > 1 && masters.test(pn.first))
+        {
+            ++nMultiple;
+        }
         ++k;
     }
 
-    if (returnReduce(slidingPoints_.size(), sumOp<label>()))
-    {
-        Info<< "rbfQuaternion: "
-            << returnReduce(slidingPoints_.size(), sumOp<label>())
-            << " points of symmetry patches slide in their planes" << endl;
-    }
+    Pstream::listCombineGather(patchCount, plusEqOp<label>());
+    rbfqCompat::broadcastList(patchCount);
+    logSliding
+    (
+        patchCount, patchSurface, returnReduce(nMultiple, sumOp<label>())
+    );
 }
 
 

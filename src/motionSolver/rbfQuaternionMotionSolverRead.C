@@ -399,23 +399,9 @@ void Foam::rbfQuaternionMotionSolver::readStaticPatches()
     }
     staticPatchIDs_.transfer(ids);
 
-    // Static patches hold their points fixed: a sliding condition there
-    // would be silently ignored
-    for (const label patchi : staticPatchIDs_)
-    {
-        const word& t = pointDisplacement_.boundaryField()[patchi].type();
-        if (t == "slip" || t == "fixedNormalSlip")
-        {
-            FatalIOErrorInFunction(d)
-                << "rbfQuaternion: static patch '" << pbm[patchi].name()
-                << "' has the sliding condition " << t << " in "
-                << pointDisplacement_.name() << ", which this solver does"
-                << " not follow: the points of static patches stay fixed."
-                << nl << "Make the patch a symmetryPlane or symmetry patch"
-                << " (its points then slide in its plane), or give it a"
-                << " fixedValue condition." << nl << exit(FatalIOError);
-        }
-    }
+    // Static patches with slip or fixedNormalSlip conditions slide
+    // (rbfQuaternionMotionSolverSliding.C)
+    readSlipPatches();
 }
 
 

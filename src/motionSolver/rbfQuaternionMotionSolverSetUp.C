@@ -47,6 +47,7 @@ void Foam::rbfQuaternionMotionSolver::setUp()
 
     shareReduction(settings);
     constructMotion(settings, freePositions);
+    setUpSlidingCorrection();
 
     logSetUp(timer.elapsedTime());
 }
@@ -83,8 +84,6 @@ void Foam::rbfQuaternionMotionSolver::gatherMovingPatches
 )
 {
     const polyBoundaryMesh& pbm = mesh().boundaryMesh();
-    const label nProcs = Pstream::nProcs();
-    const label myProc = Pstream::myProcNo();
 
     surfaces_.clear();
     pieceToMerged_.clear();
@@ -92,28 +91,8 @@ void Foam::rbfQuaternionMotionSolver::gatherMovingPatches
     {
         const polyPatch& pp = pbm[movingPatchIDs_[m]];
 
-        List<pointField> procPoints(nProcs);
-        List<faceList> procFaces(nProcs);
-        procPoints[myProc] = pointField(points0(), pp.meshPoints());
-        procFaces[myProc] = pp.localFaces();
-        Pstream::gatherList(procPoints);
-        Pstream::scatterList(procPoints);
-        Pstream::gatherList(procFaces);
-        Pstream::scatterList(procFaces);
-
-        std::vector<rbfq::PointArray> pieces;
-        std::vector<rbfq::BoundarySurface::FaceList> pieceFaces;
-        forAll(procPoints, proci)
-        {
-            pieces.push_back(rbfqConvert::toArray(procPoints[proci]));
-            pieceFaces.push_back(rbfqConvert::toFaces(procFaces[proci]));
-        }
-
         std::vector<std::vector<int>> map;
-        surfaces_.push_back
-        (
-            rbfq::BoundarySurface::merged(pieces, pieceFaces, mergeTol, map)
-        );
+        surfaces_.push_back(gatheredPatch(pp, mergeTol, map));
         pieceToMerged_.push_back(map);
 
         if (surfaces_.back().size() == 0)

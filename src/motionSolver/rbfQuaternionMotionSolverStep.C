@@ -217,12 +217,8 @@ void Foam::rbfQuaternionMotionSolver::moveFreePoints
         disp[freePoints_[i]] = v;
     }
 
-    // Points of symmetry patches stay in their planes
-    forAll(slidingPoints_, k)
-    {
-        vector& v = disp[slidingPoints_[k]];
-        v = slidingProjections_[k] & v;
-    }
+    // Points of sliding patches stay on them (Sliding.C)
+    slidePoints(disp);
 }
 
 
@@ -278,6 +274,7 @@ Foam::rbfQuaternionMotionSolver::repairAndCheck()
     {
         const clockTime repairTimer;
         repairShapes(pointDisplacement_.primitiveFieldRef());
+        slideOnSurfaces(pointDisplacement_.primitiveFieldRef());
         times.repair = repairTimer.elapsedTime();
     }
 

@@ -73,7 +73,7 @@ do
         fail "$method: run"; grep -A8 "FATAL" "$dir/log.moveDynamicMesh" | head -10
         continue
     fi
-    grep -q "points of symmetry patches slide" "$dir/log.moveDynamicMesh" \
+    grep -q "sliding points: .* on symmetry (symmetryPlane, planar)" "$dir/log.moveDynamicMesh" \
         && pass "$method: sliding points reported" \
         || fail "$method: no sliding points reported"
     (cd "$dir" && checkMesh -latestTime > log.checkMesh 2>&1)
