@@ -14,8 +14,9 @@
 #     also reported: the distance from the true arc, below the chord's
 #     sag), the 3D wall's points on the symmetry planes stay on both;
 #     checkMesh OK; 2 processors equal serial;
-#   - a translational cyclic pair is refused with an error naming the
-#     patch, its type and the alternatives, and no time is written.
+#   - a fixedNormalSlip with a zero n, and a translational cyclic pair, are
+#     refused with errors naming the patch (and its type and the
+#     alternatives, or the file), and no time is written.
 #------------------------------------------------------------------------------
 # shellcheck disable=SC1091
 . "$(dirname "$0")/testFunctions"
@@ -229,6 +230,23 @@ curvedPar="$(makeCase curvedPar curved 3D)" && runParallel "$curvedPar" "curved 
     sameAs "$RBFQ_TEST_DIR/slip_curved3D" "$curvedPar" 10 1e-9 "serial - parallel" \
         && pass "curved 3D: 2 processors equal serial" \
         || fail "curved 3D: parallel points"
+
+# A fixedNormalSlip with a zero n is refused, naming the patch and file
+zeroN="$(makeCase zeroN planar 2D)" && {
+    sed -i 's/bottom *{ type slip; }/bottom { type fixedNormalSlip; n (0 0 0); }/' \
+        "$zeroN/0/pointDisplacement"
+    (cd "$zeroN" && moveDynamicMesh > log.moveDynamicMesh 2>&1)
+    if grep -q "patch 'bottom': the fixedNormalSlip condition's n is zero" \
+        "$zeroN/log.moveDynamicMesh" \
+    && grep -q "0/pointDisplacement/boundaryField/bottom" "$zeroN/log.moveDynamicMesh" \
+    && [ ! -d "$zeroN/1" ]
+    then
+        pass "fixedNormalSlip with n zero refused, naming the patch and file"
+    else
+        fail "fixedNormalSlip with n zero (see $zeroN/log.moveDynamicMesh)"
+        grep -A6 "FATAL" "$zeroN/log.moveDynamicMesh" | head -8
+    fi
+}
 
 # A cyclic pair is refused clearly, nothing written
 cyclic="$(makeCase cyclic planar 2D cyclic)" && {
