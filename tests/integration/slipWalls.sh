@@ -4,7 +4,8 @@
 # tests/integration/cases/slipChannel) moves 0.6 along it and 0.2 towards
 # the top wall in 10 steps; top and bottom have slip in pointDisplacement.
 #   - planar walls (2D): their points stay on their planes to round-off
-#     (max distance reported, below 1e-12) and do slide; checkMesh OK, as
+#     (max distance reported, below 1e-12) and do slide, those also on the
+#     static inlet and outlet do not move; checkMesh OK, as
 #     with fixed walls; fixedNormalSlip (n normal to the wall) gives the
 #     slip result; 2 processors give the serial points; a restart from
 #     time 5 gives the uninterrupted run's points;
@@ -63,6 +64,11 @@ bottom = patch_points(case, 'bottom')
 top = patch_points(case, 'top')
 held = set(patch_points(case, 'inlet')) | set(patch_points(case, 'outlet'))
 slide = max(math.dist(x[i], x0[i]) for i in bottom + top if i not in held)
+# Wall points also on the (static) inlet and outlet follow them
+corners = [i for i in bottom + top if i in held]
+heldMove = max(math.dist(x[i], x0[i]) for i in corners)
+print('  %d wall points on the inlet or outlet: moved %.2e' % (len(corners), heldMove))
+assert len(corners) >= 4 and heldMove == 0
 dBottom = max(abs(x[i][1] + 1) for i in bottom)
 if shape == 'planar':
     dTop = max(abs(x[i][1] - 1) for i in top)
