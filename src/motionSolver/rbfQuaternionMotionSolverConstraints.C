@@ -5,12 +5,12 @@ License
     GNU General Public License version 3 or later.
 
 Description
-    Boundary constraints: the patches this solver refuses (cyclic and
-    other coupled patches), the free points of symmetryPlane and symmetry
-    patches that slide in their planes (their projections:
-    rbfq::SlidingProjection), and the
-    symmetry plane the centres are mirrored across.  Further constraints
-    on the boundary (wedges, slip patches) belong here.
+    Boundary constraints: the patches this solver refuses (cyclic and other
+    coupled patches), the free points of sliding patches (symmetryPlane,
+    symmetry, and slip or fixedNormalSlip conditions: their projections,
+    rbfq::SlidingProjection, and curved surfaces, from
+    rbfQuaternionMotionSolverSliding.C; on a wedge mesh in the meridional
+    plane), and the symmetry plane the centres are mirrored across.
 
 \*---------------------------------------------------------------------------*/
 
@@ -22,7 +22,9 @@ Description
 #include "coupledPolyPatch.H"
 #include "processorPolyPatch.H"
 #include "PatchTools.H"
+#include "syncTools.H"
 #include "SlidingProjection.H"
+#include "rbfqFoamCompat.H"
 
 #include <map>
 #include <vector>
@@ -38,11 +40,16 @@ void Foam::rbfQuaternionMotionSolver::checkConstraintPatches() const
         {
             FatalErrorInFunction
                 << "rbfQuaternion: patch '" << pp.name() << "' is of coupled"
-                << " type " << pp.type() << ": cyclic and other coupled"
-                << " patches are not supported (the points of their two"
-                << " sides would move differently)." << nl
-                << "Make its points a static patch, or use another motion"
-                << " solver for this mesh." << nl << exit(FatalError);
+                << " type " << pp.type() << ": cyclic, cyclicAMI and other"
+                << " coupled patches (but processor) are not supported (the"
+                << " points of a pair's two sides would get different"
+                << " displacements)." << nl
+                << "Make the two sides ordinary patches (createPatch, or"
+                << " the mesh generator) that are static (fixedValue in "
+                << pointDisplacement_.name() << ") or slide (slip in "
+                << pointDisplacement_.name() << "), or use another motion"
+                << " solver (e.g. displacementLaplacian) for this mesh."
+                << nl << exit(FatalError);
         }
     }
 }
@@ -55,77 +62,86 @@ void Foam::rbfQuaternionMotionSolver::findSlidingPoints
 {
     const polyBoundaryMesh& pbm = mesh().boundaryMesh();
 
-    // Free points on symmetry patches: the normals of the planes they must
-    // stay in
+    // A point that any processor holds on a moving or static patch follows
+    // that patch
+    boolList held(onBoundary);
+    syncTools::syncPointList(mesh(), held, orEqOp<bool>(), false);
+
+    // Free points on sliding patches (symmetryPlane, symmetry, and those
+    // with slip or fixedNormalSlip conditions, Sliding.C): the normals of
+    // the planes they must stay in, the curved surfaces they stay on
     std::map<label, std::vector<rbfq::Vec3>> normals;
+    std::map<label, std::vector<label>> surfaces;
+    slidingSurfaces_.clear();
+    labelList patchCount(pbm.size(), 0);
+    labelList patchSurface(pbm.size(), -1);
+    const auto masters = syncTools::getMasterPoints(mesh());
     forAll(pbm, patchi)
     {
         const polyPatch& pp = pbm[patchi];
-        const bool plane = isA<symmetryPlanePolyPatch>(pp);
-        if (!plane && !isA<symmetryPolyPatch>(pp))
+        if
+        (
+            !isA<symmetryPlanePolyPatch>(pp) && !isA<symmetryPolyPatch>(pp)
+         && !slipPatchIDs_.found(patchi)
+        )
         {
             continue;
         }
-        const labelList& mp = pp.meshPoints();
-        // Parallel-consistent point normals (for symmetryPlane the plane's)
-        const tmp<pointField> tn
-        (
-            plane
-          ? tmp<pointField>
-            (
-                new pointField
-                (
-                    mp.size(), refCast<const symmetryPlanePolyPatch>(pp).n()
-                )
-            )
-          : PatchTools::pointNormals(mesh(), pp)
-        );
-        forAll(mp, i)
+        // Parallel-consistent normals of the reference patch, zero off it
+        const tmp<vectorField> tn(slidingNormals(patchi, patchSurface[patchi]));
+        forAll(tn(), pointi)
         {
-            if (!onBoundary[mp[i]])
+            if (held[pointi] || magSqr(tn()[pointi]) == 0)
             {
-                // A wedge mesh slides in the slab: the meridional normal
-                const vector n
-                (
-                    wedge_.active()
-                  ? rbfqConvert::toVector
-                    (
-                        wedge_.meridional
-                        (
-                            rbfqConvert::toVec3(points0()[mp[i]]),
-                            rbfqConvert::toVec3(tn()[i])
-                        )
-                    )
-                  : tn()[i]
-                );
-                normals[mp[i]].push_back
-                (
-                    rbfqConvert::toVec3(n/max(mag(n), VSMALL))
-                );
+                continue;
+            }
+            normals[pointi].push_back(rbfqConvert::toVec3(tn()[pointi]));
+            if (patchSurface[patchi] >= 0)
+            {
+                surfaces[pointi].push_back(patchSurface[patchi]);
+            }
+            if (masters.test(pointi))
+            {
+                ++patchCount[patchi];
             }
         }
     }
 
-    // The projections on the directions they may move in (the core's)
     slidingPoints_.setSize(label(normals.size()));
     slidingProjections_.setSize(label(normals.size()));
+    slidingPointSurfaces_.setSize(label(normals.size()));
     label k = 0;
+    label nMultiple = 0;
     for (const auto& pn : normals)
     {
-        slidingPoints_[k] = pn.first;
         slidingProjections_[k] = rbfqConvert::toTensor
         (
             rbfq::SlidingProjection::fromNormals(pn.second)
         );
+        slidingPoints_[k] = pn.first;
+        const auto s = surfaces.find(pn.first);
+        labelList& on = slidingPointSurfaces_[k];
+        on.clear();
+        if (s != surfaces.end())
+        {
+            for (const label si : s->second)
+            {
+                on.append(si);
+            }
+        }
+        if (pn.second.size() > 1 && masters.test(pn.first))
+        {
+            ++nMultiple;
+        }
         ++k;
     }
 
-    if (returnReduce(slidingPoints_.size(), sumOp<label>()))
-    {
-        Info<< "rbfQuaternion: "
-            << returnReduce(slidingPoints_.size(), sumOp<label>())
-            << " points of symmetry patches slide in their planes" << endl;
-    }
+    Pstream::listCombineGather(patchCount, plusEqOp<label>());
+    rbfqCompat::broadcastList(patchCount);
+    logSliding
+    (
+        patchCount, patchSurface, returnReduce(nMultiple, sumOp<label>())
+    );
 }
 
 

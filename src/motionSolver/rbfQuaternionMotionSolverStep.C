@@ -219,12 +219,9 @@ void Foam::rbfQuaternionMotionSolver::moveFreePoints
         disp[freePoints_[i]] = v;
     }
 
-    // Points of symmetry patches stay in their planes
-    forAll(slidingPoints_, k)
-    {
-        vector& v = disp[slidingPoints_[k]];
-        v = slidingProjections_[k] & v;
-    }
+    // Points of sliding patches stay on them (Sliding.C; on a wedge mesh
+    // in its slab)
+    slidePoints(disp);
 
     // A wedge mesh's slab displacements at each point's own angle
     if (wedge_.active())
@@ -290,6 +287,7 @@ Foam::rbfQuaternionMotionSolver::repairAndCheck()
     {
         const clockTime repairTimer;
         repairShapes(pointDisplacement_.primitiveFieldRef());
+        slideOnSurfaces(pointDisplacement_.primitiveFieldRef());
         times.repair = repairTimer.elapsedTime();
     }
 
