@@ -3,6 +3,7 @@
 // surfaces meet
 
 #include "SlidingSurface.H"
+#include "SlidingProjection.H"
 
 #include "randomCloud.H"
 
@@ -182,19 +183,19 @@ TEST(SlidingSurface, SlidingProjection)
 {
     const rbfq::Vec3 n1 = rbfq::Vec3(1, 2, 2)/3;
     const rbfq::Vec3 n2 = rbfq::Vec3(0, 1, -1)/std::sqrt(2.0);
-    const Eigen::Matrix3d P1 = rbfq::SlidingSurface::slidingProjection({n1});
+    const Eigen::Matrix3d P1 = rbfq::SlidingProjection::fromNormals({n1});
     EXPECT_LT((P1*n1).norm(), 1e-15);
     EXPECT_LT((P1*P1 - P1).norm(), 1e-15);
     EXPECT_NEAR(P1.trace(), 2, 1e-15);
 
     // Two planes: only along their line; a repeated normal adds nothing
     const Eigen::Matrix3d P2 =
-        rbfq::SlidingSurface::slidingProjection({n1, n2, -n1});
+        rbfq::SlidingProjection::fromNormals({n1, n2, -n1});
     const rbfq::Vec3 t = n1.cross(n2).normalized();
     EXPECT_LT((P2 - t*t.transpose()).norm(), 1e-15);
 
     // Three: fixed
-    const Eigen::Matrix3d P3 = rbfq::SlidingSurface::slidingProjection
+    const Eigen::Matrix3d P3 = rbfq::SlidingProjection::fromNormals
     (
         {n1, n2, rbfq::Vec3(0, 0, 1)}
     );
@@ -215,7 +216,7 @@ TEST(SlidingSurface, SlideKeepsPointsOnPlaneAndCylinder)
         const rbfq::Vec3 x0 = pb.points().row(i).transpose();
         const rbfq::Vec3 d(u(gen), u(gen), u(gen));
         const Eigen::Matrix3d P =
-            rbfq::SlidingSurface::slidingProjection({ps.normal()});
+            rbfq::SlidingProjection::fromNormals({ps.normal()});
         const rbfq::Vec3 s =
             rbfq::SlidingSurface::slide(x0, d, P, {&ps}, 1e-13);
         EXPECT_NEAR((x0 + s).z(), 0.5, 1e-15);
@@ -233,7 +234,7 @@ TEST(SlidingSurface, SlideKeepsPointsOnPlaneAndCylinder)
     {
         const rbfq::Vec3 x0 = cb.points().row(i).transpose();
         const rbfq::Vec3 d(0.1*u(gen), 0.1*u(gen), u(gen));
-        const Eigen::Matrix3d P = rbfq::SlidingSurface::slidingProjection
+        const Eigen::Matrix3d P = rbfq::SlidingProjection::fromNormals
         (
             {normals.row(i).transpose()}
         );
@@ -284,7 +285,7 @@ TEST(SlidingSurface, PointWhereTwoSurfacesMeetSlidesAlongBoth)
         }
         ++n;
         const rbfq::Vec3 d(u(gen), u(gen), u(gen));
-        const Eigen::Matrix3d P = rbfq::SlidingSurface::slidingProjection
+        const Eigen::Matrix3d P = rbfq::SlidingProjection::fromNormals
         (
             {normals.row(i).transpose(), mid.normal()}
         );

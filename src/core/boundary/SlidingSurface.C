@@ -252,34 +252,6 @@ rbfq::Vec3 rbfq::SlidingSurface::closestPoint(const Vec3& x) const
 }
 
 
-Eigen::Matrix3d rbfq::SlidingSurface::slidingProjection
-(
-    const std::vector<Vec3>& normals
-)
-{
-    // Independent normals (Gram-Schmidt)
-    std::vector<Vec3> basis;
-    for (const Vec3& n : normals)
-    {
-        Vec3 r = n;
-        for (const Vec3& b : basis)
-        {
-            r -= r.dot(b)*b;
-        }
-        if (r.norm() > 1e-3)
-        {
-            basis.push_back(r/r.norm());
-        }
-    }
-    Eigen::Matrix3d P = Eigen::Matrix3d::Identity();
-    for (const Vec3& b : basis)
-    {
-        P -= b*b.transpose();
-    }
-    return P;
-}
-
-
 rbfq::Vec3 rbfq::SlidingSurface::slide
 (
     const Vec3& x0,

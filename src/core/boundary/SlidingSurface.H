@@ -24,7 +24,8 @@ Description
 
     slide() is the sliding constraint of one point, written for any frame
     (it takes only positions, normals and surfaces): the displacement's
-    components along the point's normals are taken out (slidingProjection:
+    components along the point's normals are taken out (the projection P of
+    rbfq::SlidingProjection::fromNormals:
     I - n n for one normal, t t along the line where two planes meet, 0
     where three meet), then the moved point is put back on every curved
     surface it belongs to, by projections on each in turn until it moves
@@ -36,7 +37,7 @@ Usage
     \verbatim
     rbfq::SlidingSurface wall(boundarySurface);
     rbfq::Vec3 x = wall.closestPoint(movedPoint);
-    Eigen::Matrix3d P = rbfq::SlidingSurface::slidingProjection(normals);
+    Eigen::Matrix3d P = rbfq::SlidingProjection::fromNormals(normals);
     rbfq::Vec3 d = rbfq::SlidingSurface::slide(x0, d0, P, {&wall}, 1e-12);
     \endverbatim
 
@@ -161,15 +162,6 @@ public:
             const Vec3& a,
             const Vec3& b,
             const Vec3& c
-        );
-
-        //- The projection on the directions a point with these unit
-        //  normals may move in: I minus the outer products of an
-        //  orthonormal basis of the normals (normals within 1e-3 of the
-        //  span of the earlier ones add nothing)
-        static Eigen::Matrix3d slidingProjection
-        (
-            const std::vector<Vec3>& normals
         );
 
         //- The sliding displacement of the point x0 whose interpolated
