@@ -130,13 +130,16 @@ void Foam::rbfQuaternionMotionSolver::setUpSlidingCorrection()
         }
     }
     rbfq::RbfOptions options(settings.rbf);
-    options.polynomial = false;
     try
     {
         std::shared_ptr<const rbfq::Kernel> kernel
         (
             rbfq::Kernel::New(settings.kernel, settings.kernelParameters)
         );
+        // No polynomial, so that the correction falls off away from the
+        // walls, but for the kernels whose system needs one
+        // (multiquadric, thinPlateSpline)
+        options.polynomial = kernel->conditionallyPositiveDefinite();
         slidingCorrection_.reset
         (
             new rbfq::RbfInterpolator(c, kernel, options)

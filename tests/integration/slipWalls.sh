@@ -205,6 +205,17 @@ normalSlip="$(makeCase normalSlip planar 2D)" && {
         || fail "fixedNormalSlip differs from slip"
 }
 
+# A kernel whose system needs the polynomial (thinPlateSpline): the
+# correction of the normal motion takes it too (it was refused before)
+tps="$(makeCase tps planar 2D)" && {
+    d="$tps/constant/dynamicMeshDict"
+    foamDictionary "$d" -entry rbfQuaternionCoeffs/kernel -set thinPlateSpline > /dev/null &&
+    foamDictionary "$d" -entry rbfQuaternionCoeffs/supportRadius -remove > /dev/null 2>&1
+    run "$tps" "planar slip, thinPlateSpline" &&
+    checkWalls "$tps" planar 10 && pass "thinPlateSpline: wall points on their planes" \
+        || fail "thinPlateSpline: wall points"
+}
+
 planarPar="$(makeCase planarPar planar 2D)" && runParallel "$planarPar" "planar" &&
     sameAs "$planar" "$planarPar" 10 1e-9 "serial - parallel" \
         && pass "planar: 2 processors equal serial" \
