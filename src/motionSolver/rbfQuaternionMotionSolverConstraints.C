@@ -73,7 +73,8 @@ void Foam::rbfQuaternionMotionSolver::findSlidingPoints
     std::map<label, std::vector<rbfq::Vec3>> normals;
     std::map<label, std::vector<label>> surfaces;
     slidingSurfaces_.clear();
-    labelList patchCount(pbm.size(), 0);
+    // (the patches every processor has: processor patches differ)
+    labelList patchCount(pbm.nNonProcessor(), 0);
     labelList patchSurface(pbm.size(), -1);
     const auto masters = syncTools::getMasterPoints(mesh());
     forAll(pbm, patchi)

@@ -309,7 +309,7 @@ void Foam::rbfQuaternionMotionSolver::logSliding
     const polyBoundaryMesh& pbm = mesh().boundaryMesh();
     std::string text;
     label total = 0;
-    forAll(pbm, patchi)
+    forAll(patchCounts, patchi)
     {
         const label n = patchCounts[patchi];
         if (n == 0)

@@ -15,6 +15,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "rbfQuaternionMotionSolver.H"
+#include "syncTools.H"
 #include "rbfqFoamConvert.H"
 #include "rbfqFoamMessages.H"
 #include "wedgePolyPatch.H"
@@ -164,10 +165,14 @@ bool Foam::rbfQuaternionMotionSolver::findWedge()
         );
     }
 
+    // (each point counted once, by the processor that is its master)
+    const auto masters = syncTools::getMasterPoints(mesh());
     label nAxis = 0;
     forAll(points0(), pointi)
     {
-        nAxis += wedge_.onAxis(rbfqConvert::toVec3(points0()[pointi]));
+        nAxis +=
+            masters.test(pointi)
+         && wedge_.onAxis(rbfqConvert::toVec3(points0()[pointi]));
     }
     Info<< "rbfQuaternion: axisymmetric (wedge) mesh: patches '"
         << w0.name() << "' and '" << w1.name() << "', axis "

@@ -173,9 +173,9 @@ runParallel()
     if moveParallel "$1" log.moveDynamicMesh &&
        (cd "$1" && reconstructPar -latestTime > log.reconstructPar 2>&1)
     then
-        pass "$2: 2 processors run"
+        pass "$2: parallel run"
     else
-        fail "$2: 2 processors run"; grep -A8 "FATAL" "$1/log.moveDynamicMesh" | head -10
+        fail "$2: parallel run"; grep -A8 "FATAL" "$1/log.moveDynamicMesh" | head -10
         return 1
     fi
 }
@@ -220,6 +220,19 @@ planarPar="$(makeCase planarPar planar 2D)" && runParallel "$planarPar" "planar"
     sameAs "$planar" "$planarPar" 10 1e-9 "serial - parallel" \
         && pass "planar: 2 processors equal serial" \
         || fail "planar: parallel points"
+
+# 3 processors in a row (simple 3 1 1): the middle one has two processor
+# patches, the others one; and patches only some processors hold
+planar3="$(makeCase planar3 planar 2D)" && {
+    foamDictionary "$planar3/system/decomposeParDict" -entry numberOfSubdomains -set 3 > /dev/null &&
+    foamDictionary "$planar3/system/decomposeParDict" -entry method -set simple > /dev/null &&
+    foamDictionary "$planar3/system/decomposeParDict" -entry simpleCoeffs \
+        -set "{ n (3 1 1); delta 0.001; }" > /dev/null &&
+    runParallel "$planar3" "planar, 3 processors" &&
+    sameAs "$planar" "$planar3" 10 1e-9 "serial - 3 processors" \
+        && pass "planar: 3 processors equal serial" \
+        || fail "planar: 3 processors points"
+}
 
 restart="$(makeCase restart planar 2D)" && (
     cd "$restart" &&
