@@ -8,17 +8,18 @@ Description
     The differences between the ESI OpenFOAM versions the adapter is built
     against (v1912 and later), in one place, behind OPENFOAM version guards
     (the macro wmake defines: OPENFOAM=1912, 2412, ...).  Every function
-    here is written with public OpenFOAM API only.
+    here uses public OpenFOAM API only.
 
     rbfqCompat::movedGeometry
         Face centres and area normals, cell centres and volumes of the mesh
         with other points, by OpenFOAM's own functions (those checkMesh,
         checkMeshMotion and fvMesh use), into fields the caller keeps:
         - v2012 and later: the public static primitiveMeshTools functions;
-        - v1912: primitiveMesh's own geometry functions, called by a class
-          derived from primitiveMesh on itself (a view of the mesh's faces
-          and cells with the given points, constructed with primitiveMesh's
-          public constructor from sizes).
+        - v1912 (no public function takes other points): a view of the
+          mesh's faces and cells with the given points, a primitiveMesh
+          made with its public constructor from sizes, whose public
+          faceCentres(), faceAreas(), cellCentres() and cellVolumes()
+          compute them with the same functions, copied into the fields.
 
     rbfqCompat::pointMeshOf
         The mesh's pointMesh as displacementMotionSolver's own constructor
@@ -56,7 +57,8 @@ namespace rbfqCompat
 #if (OPENFOAM < 2012)
 
 //- A primitiveMesh made of another mesh's faces and cells with other points:
-//  only its geometry functions are used, nothing is stored but references
+//  only its (public) geometry is used; it stores references and the
+//  geometry it computes
 class movedPrimitiveMesh
 :
     public primitiveMesh
@@ -89,19 +91,6 @@ public:
     {
         return mesh_.faceNeighbour();
     }
-
-    //- The geometry of the points, into the given fields (sized here)
-    void geometry
-    (
-        vectorField& fCtrs,
-        vectorField& fAreas,
-        vectorField& cellCtrs,
-        scalarField& cellVols
-    ) const
-    {
-        makeFaceCentresAndAreas(points_, fCtrs, fAreas);
-        makeCellCentresAndVols(fCtrs, fAreas, cellCtrs, cellVols);
-    }
 };
 
 #endif
@@ -130,7 +119,11 @@ inline void movedGeometry
         mesh, fCtrs, fAreas, cellCtrs, cellVols
     );
 #else
-    movedPrimitiveMesh(mesh, p).geometry(fCtrs, fAreas, cellCtrs, cellVols);
+    const movedPrimitiveMesh moved(mesh, p);
+    fCtrs = moved.faceCentres();
+    fAreas = moved.faceAreas();
+    cellCtrs = moved.cellCentres();
+    cellVols = moved.cellVolumes();
 #endif
 }
 
