@@ -720,8 +720,9 @@ class rbfQuaternionMotionSolver
                 std::vector<std::vector<int>>& map
             ) const;
 
-            //- The tolerance of merging a gathered patch's points
-            scalar slidingMergeTolerance() const;
+            //- The tolerance of merging near-coincident points: 1e-9 of
+            //  the mesh's extent (the set-up's and the sliding patches')
+            scalar mergeTolerance() const;
 
             //- The reference unit normals of a sliding patch at every mesh
             //  point (zero off the patch, parallel-consistent); surfacei:

@@ -24,6 +24,15 @@ Description
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+Foam::scalar Foam::rbfQuaternionMotionSolver::mergeTolerance() const
+{
+    // 1e-9 of the mesh's extent (collective)
+    boundBox bb(points0(), false);
+    bb.reduce();
+    return 1e-9*max(bb.mag(), VSMALL);
+}
+
+
 void Foam::rbfQuaternionMotionSolver::setUp()
 {
     clockTime timer;
@@ -32,10 +41,7 @@ void Foam::rbfQuaternionMotionSolver::setUp()
 
     rbfq::MeshMotion::Settings settings = readSettings();
 
-    // Scale for merging: the boundary's extent
-    boundBox bb(points0(), false);
-    bb.reduce();
-    const scalar mergeTol = 1e-9*max(bb.mag(), VSMALL);
+    const scalar mergeTol = mergeTolerance();
 
     gatherMovingPatches(mergeTol);
     defaultLengths(settings, mergeTol);

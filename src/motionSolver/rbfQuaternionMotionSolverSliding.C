@@ -151,15 +151,6 @@ rbfq::BoundarySurface Foam::rbfQuaternionMotionSolver::gatheredPatch
 }
 
 
-Foam::scalar Foam::rbfQuaternionMotionSolver::slidingMergeTolerance() const
-{
-    // As the set-up's: the boundary's extent
-    boundBox bb(points0(), false);
-    bb.reduce();
-    return 1e-9*max(bb.mag(), VSMALL);
-}
-
-
 Foam::tmp<Foam::vectorField> Foam::rbfQuaternionMotionSolver::slidingNormals
 (
     const label patchi,
@@ -196,7 +187,7 @@ Foam::tmp<Foam::vectorField> Foam::rbfQuaternionMotionSolver::slidingNormals
         std::vector<std::vector<int>> map;
         const rbfq::BoundarySurface merged
         (
-            gatheredPatch(pp, slidingMergeTolerance(), map)
+            gatheredPatch(pp, mergeTolerance(), map)
         );
         if (merged.faces().empty())
         {

@@ -83,7 +83,7 @@ void Foam::rbfQuaternionMotionSolver::setUpSlidingCorrection()
         (
             pieces,
             std::vector<rbfq::BoundarySurface::FaceList>(pieces.size()),
-            slidingMergeTolerance(),
+            mergeTolerance(),
             map
         )
     );
