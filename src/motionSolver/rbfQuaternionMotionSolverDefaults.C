@@ -186,7 +186,8 @@ void Foam::rbfQuaternionMotionSolver::defaultSupportRadius
     }
     if (radiusDefault)
     {
-        const rbfq::PointArray& c = centres_->positions();
+        // In the interpolation's own (scaled) distances: distanceScaling
+        const rbfq::PointArray c(settings.rbf.scaled(centres_->positions()));
         const std::vector<int> bodies(centres_->bodies());
 
         // The centres are the same on every processor: so is this
@@ -211,7 +212,10 @@ void Foam::rbfQuaternionMotionSolver::defaultSupportRadius
             }
             rs = returnReduce
             (
-                rbfq::largestNearestDistance(freePositions, moving),
+                rbfq::largestNearestDistance
+                (
+                    settings.rbf.scaled(freePositions), moving
+                ),
                 maxOp<scalar>()
             );
             from = "a mesh point (there are no static patches)";
@@ -230,7 +234,8 @@ void Foam::rbfQuaternionMotionSolver::defaultSupportRadius
         line +=
             ", supportRadius " + sig(rs, 6) + " (default: the largest"
             " distance from " + from + " to the moving patches"
-          + (emptyDir_ >= 0 ? ", in the plane)" : ")");
+          + (emptyDir_ >= 0 ? ", in the plane" : "")
+          + (settings.rbf.anisotropic() ? ", in scaled distances)" : ")");
     }
     if (weightDefault)
     {

@@ -28,7 +28,8 @@ void Foam::rbfQuaternionMotionSolver::checkKeywords() const
         "regularization", "maxConditionNumber", "checkMotion",
         "reduction", "reductionTolerance", "reselectTolerance",
         "minCentres", "maxCentres", "correctionRadius",
-        "correctionNeighbours", "evaluationCache", "shapeRepair"
+        "correctionNeighbours", "evaluationCache", "shapeRepair",
+        "distanceScaling"
     };
     wordList valid;
     for (const char* k : known)

@@ -154,6 +154,14 @@ void Foam::rbfQuaternionMotionSolver::readRbfOptions
         );
     }
 
+    // Anisotropic distance: the factors of the x, y, z components (on a
+    // wedge: axial, radial, circumferential), checked by the interpolator
+    const vector scale =
+        d.getOrDefault<vector>("distanceScaling", vector(1, 1, 1));
+    for (direction c = 0; c < vector::nComponents; ++c)
+    {
+        s.rbf.distanceScale[c] = scale[c];
+    }
     s.rbf.evaluationCacheMiB = d.getOrDefault<scalar>
     (
         "evaluationCache", s.rbf.evaluationCacheMiB

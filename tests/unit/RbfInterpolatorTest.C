@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <memory>
 #include <random>
 #include <string>
@@ -603,6 +604,164 @@ TEST(RbfInterpolator, TreeEvaluationEqualsTheLoopOverAllCentres)
     rbfq::RbfOptions opt;
     opt.evaluation = rbfq::RbfOptions::treeEvaluation;
     EXPECT_THROW(rbfq::RbfInterpolator(c, kernel("Gaussian"), opt), rbfq::InputError);
+}
+
+
+TEST(LinearSystemSolver, SingularMatrixGivesAZeroConditionNotATrap)
+{
+    // Two equal rows: Cholesky fails and LU has an exactly zero pivot;
+    // the estimate must not divide by it (OpenFOAM traps FPEs)
+    Eigen::MatrixXd a(3, 3);
+    a << 1, 1, 0,
+         1, 1, 0,
+         0, 0, 1;
+    rbfq::DenseCholeskySolver chol;
+    EXPECT_FALSE(chol.factorize(Eigen::MatrixXd(a)));
+    EXPECT_EQ(chol.rcond(), 0);
+}
+
+
+// * * * * * * * * * * * * * * Distance scaling  * * * * * * * * * * * * * * //
+
+TEST(RbfInterpolator, DistanceScalingReproducesCentresAndEqualsScaledCoordinates)
+{
+    const rbfq::PointArray c = randomCloud(400, 101);
+    const rbfq::PointArray d = randomCloud(400, 102, -1, 1);
+    const rbfq::PointArray x = randomCloud(300, 103, -0.1, 1.1);
+
+    for (const bool tree : {false, true})
+    {
+        SCOPED_TRACE(tree ? "tree" : "loop");
+        rbfq::RbfOptions opt;
+        opt.polynomial = true;
+        opt.evaluation =
+            tree
+          ? rbfq::RbfOptions::treeEvaluation
+          : rbfq::RbfOptions::directEvaluation;
+        opt.distanceScale[0] = 1;
+        opt.distanceScale[1] = 0.2;
+        opt.distanceScale[2] = 3;
+        ASSERT_TRUE(opt.anisotropic());
+        rbfq::RbfInterpolator scaled(c, kernel("WendlandC2", 1, 0.6), opt);
+        scaled.fit(d);
+
+        // The centre values exactly, at the unscaled centres
+        rbfq::PointArray out;
+        scaled.evaluate(c, out);
+        EXPECT_LT(maxRelativeError(out, d), 1e-10);
+
+        // The same as the isotropic interpolation of the scaled positions,
+        // by every evaluation path
+        rbfq::RbfOptions iso(opt);
+        iso.distanceScale[0] = iso.distanceScale[1] = iso.distanceScale[2] = 1;
+        rbfq::RbfInterpolator plain
+        (
+            opt.scaled(c), kernel("WendlandC2", 1, 0.6), iso
+        );
+        plain.fit(d);
+        rbfq::PointArray ref;
+        plain.evaluate(opt.scaled(x), ref);
+        scaled.evaluate(x, out);
+        EXPECT_LT(maxRelativeError(out, ref), 1e-12);
+        scaled.setEvaluationPoints(x);
+        scaled.evaluateAtPoints(out);
+        EXPECT_LT(maxRelativeError(out, ref), 1e-12);
+        const rbfq::Vec3 one(scaled.evaluate(rbfq::Vec3(x.row(5).transpose())));
+        EXPECT_LT((one - ref.row(5).transpose()).norm(), 1e-12);
+    }
+}
+
+
+TEST(RbfInterpolator, SmallDistanceFactorSpreadsTheMotionAlongItsDirection)
+{
+    // A wall at x = 0 moving by 1 and one at x = 1 fixed, both spanning
+    // y in [0, 1] on the boundary only (x = 0 from y 0 to 0.3, so most of
+    // the column x = 0.2 is far from the moving centres in y).  With y
+    // distances scaled by 0.05 the motion is nearly constant along y.
+    rbfq::PointArray c(62, 3);
+    rbfq::PointArray d(62, 3);
+    for (int i = 0; i < 31; ++i)
+    {
+        const double y = 0.01*i;
+        c.row(i) << 0, y, 0;
+        d.row(i) << 1, 0, 0;
+        c.row(31 + i) << 1, y/0.3, 0;
+        d.row(31 + i) << 0, 0, 0;
+    }
+    auto spread = [&](double fy)
+    {
+        // (no polynomial: 1 - x alone would fit both walls)
+        rbfq::RbfOptions opt;
+        opt.distanceScale[1] = fy;
+        rbfq::RbfInterpolator rbf(c, kernel("WendlandC2", 1, 2), opt);
+        rbf.fit(d);
+        const double low = rbf.evaluate(rbfq::Vec3(0.2, 0.1, 0))[0];
+        const double high = rbf.evaluate(rbfq::Vec3(0.2, 0.9, 0))[0];
+        return std::abs(low - high);
+    };
+    const double isotropic = spread(1);
+    const double directional = spread(0.05);
+    EXPECT_GT(isotropic, 0.05);
+    EXPECT_LT(directional, 0.2*isotropic);
+}
+
+
+TEST(RbfInterpolator, LinearSplineInterpolatesPiecewiseLinearlyAlongALine)
+{
+    // Centres on the x axis with arbitrary values: between two neighbours
+    // the interpolant is the straight line through their values
+    const std::vector<double> xs{-7.5, -7, -5, -3.5, -1, 0};
+    const std::vector<double> vs{0, 3, 3, 3, 0.4, 0};
+    rbfq::PointArray c(xs.size(), 3), d(xs.size(), 3);
+    for (std::size_t i = 0; i < xs.size(); ++i)
+    {
+        c.row(i) << xs[i], 0, 0;
+        d.row(i) << vs[i], -vs[i], 0;
+    }
+    rbfq::RbfOptions opt;
+    opt.polynomial = true;
+    opt.polynomialDirections[1] = opt.polynomialDirections[2] = false;
+    rbfq::RbfInterpolator rbf(c, kernel("linearSpline"), opt);
+    EXPECT_EQ(rbf.kernel().parameterName(), "");
+    rbf.fit(d);
+    for (std::size_t i = 0; i + 1 < xs.size(); ++i)
+    {
+        for (const double t : {0.0, 0.25, 0.5, 0.9, 1.0})
+        {
+            const double x = (1 - t)*xs[i] + t*xs[i + 1];
+            const double v = (1 - t)*vs[i] + t*vs[i + 1];
+            const rbfq::Vec3 f(rbf.evaluate(rbfq::Vec3(x, 0, 0)));
+            EXPECT_NEAR(f[0], v, 1e-12) << x;
+            EXPECT_NEAR(f[1], -v, 1e-12) << x;
+        }
+    }
+    // A smooth kernel through the same data overshoots the slope
+    rbfq::RbfInterpolator smooth(c, kernel("WendlandC2", 1, 3.5), opt);
+    smooth.fit(d);
+    const double slope =
+        (smooth.evaluate(rbfq::Vec3(-2.5, 0, 0))[0]
+       - smooth.evaluate(rbfq::Vec3(-2.4, 0, 0))[0])/0.1;
+    EXPECT_GT(std::abs(slope), 1.04*2.6/2.5);
+}
+
+
+TEST(RbfInterpolator, NonPositiveDistanceFactorIsNamed)
+{
+    const rbfq::PointArray c = randomCloud(20, 111);
+    for (const double f : {0.0, -1.0, std::numeric_limits<double>::infinity()})
+    {
+        rbfq::RbfOptions opt;
+        opt.distanceScale[2] = f;
+        try
+        {
+            rbfq::RbfInterpolator rbf(c, kernel("WendlandC2"), opt);
+            FAIL() << f;
+        }
+        catch (const rbfq::InputError& e)
+        {
+            EXPECT_EQ(e.keyword(), "distanceScaling");
+        }
+    }
 }
 
 

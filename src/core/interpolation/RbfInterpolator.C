@@ -72,8 +72,39 @@ rbfq::RbfOptions::RbfOptions()
     maxConditionNumber(1e12),
     evaluation(automaticEvaluation),
     storage(automaticStorage),
-    evaluationCacheMiB(512)
+    evaluationCacheMiB(512),
+    distanceScale{1, 1, 1}
 {}
+
+
+bool rbfq::RbfOptions::anisotropic() const
+{
+    return
+        distanceScale[0] != 1 || distanceScale[1] != 1 || distanceScale[2] != 1;
+}
+
+
+rbfq::PointArray rbfq::RbfOptions::scaled(const PointArray& x) const
+{
+    PointArray s(x);
+    if (anisotropic())
+    {
+        for (int d = 0; d < 3; ++d)
+        {
+            s.col(d) *= distanceScale[d];
+        }
+    }
+    return s;
+}
+
+
+rbfq::Vec3 rbfq::RbfOptions::scaled(const Vec3& x) const
+{
+    return Vec3
+    (
+        x[0]*distanceScale[0], x[1]*distanceScale[1], x[2]*distanceScale[2]
+    );
+}
 
 
 std::vector<std::string> rbfq::RbfOptions::solverNames()
@@ -227,6 +258,20 @@ void rbfq::RbfInterpolator::checkOptions() const
             "maxConditionNumber " + str(options_.maxConditionNumber)
           + " is invalid: it must be > 1"
         );
+    }
+    for (int d = 0; d < 3; ++d)
+    {
+        const double f = options_.distanceScale[d];
+        if (!(f > 0 && f < 1e300))
+        {
+            throw InputError
+            (
+                "distanceScaling",
+                "distanceScaling factor " + str(f) + " (component "
+              + std::to_string(d) + ") is invalid: every factor must be"
+                " finite and > 0 (1: no scaling)"
+            );
+        }
     }
     if
     (
@@ -508,7 +553,7 @@ void rbfq::RbfInterpolator::kernelBlock
 
 void rbfq::RbfInterpolator::setEvaluationPoints(const PointArray& x)
 {
-    evalPoints_ = x;
+    evalPoints_ = options_.scaled(x);
     stencilStart_.clear();
     stencilIndex_.clear();
     stencilPhi_.clear();
@@ -547,7 +592,7 @@ void rbfq::RbfInterpolator::setEvaluationPoints(const PointArray& x)
     stencilStart_.push_back(0);
     for (Eigen::Index i = 0; i < x.rows(); ++i)
     {
-        search_->withinRadius(x.row(i).transpose(), rs, hits);
+        search_->withinRadius(evalPoints_.row(i).transpose(), rs, hits);
         r.resize(hits.size());
         phi.resize(hits.size());
         for (std::size_t k = 0; k < hits.size(); ++k)
@@ -728,7 +773,7 @@ void rbfq::RbfInterpolator::evaluateAtPoints
     if (stencilStart_.empty())
     {
         const PointArray x(evalPoints_.middleRows(first, count));
-        evaluate(x, out);
+        evaluateScaled(x, out);
         return;
     }
     out.resize(count, weights_.cols());
@@ -743,7 +788,7 @@ void rbfq::RbfInterpolator::evaluateAtPoints(PointArray& out) const
 {
     if (stencilStart_.empty() && !evalPhi_.size())
     {
-        evaluate(evalPoints_, out);
+        evaluateScaled(evalPoints_, out);
         return;
     }
     if (weights_.cols() != 3)
@@ -1009,7 +1054,7 @@ rbfq::RbfInterpolator::RbfInterpolator
     const RbfOptions& options
 )
 :
-    centres_(centres),
+    centres_(options.scaled(centres)),
     kernel_(kernel),
     options_(options),
     cx_(),
@@ -1173,12 +1218,12 @@ rbfq::Vec3 rbfq::RbfInterpolator::evaluate(const Vec3& x) const
     Eigen::ArrayXd r(nCentres()), phi(nCentres());
     std::vector<PointSearch::Hit> hits;
     Vec3 out;
-    evaluate(x, out.data(), r, phi, hits);
+    evaluate(options_.scaled(x), out.data(), r, phi, hits);
     return out;
 }
 
 
-void rbfq::RbfInterpolator::evaluate
+void rbfq::RbfInterpolator::evaluateScaled
 (
     const PointArray& x,
     PointArray& out
@@ -1204,7 +1249,7 @@ void rbfq::RbfInterpolator::evaluate
 }
 
 
-void rbfq::RbfInterpolator::evaluate
+void rbfq::RbfInterpolator::evaluateScaled
 (
     const PointArray& x,
     RowMatrix& out
@@ -1216,6 +1261,40 @@ void rbfq::RbfInterpolator::evaluate
     for (Eigen::Index i = 0; i < x.rows(); ++i)
     {
         evaluate(x.row(i).transpose(), out.row(i).data(), r, phi, hits);
+    }
+}
+
+
+void rbfq::RbfInterpolator::evaluate
+(
+    const PointArray& x,
+    PointArray& out
+) const
+{
+    if (options_.anisotropic())
+    {
+        evaluateScaled(options_.scaled(x), out);
+    }
+    else
+    {
+        evaluateScaled(x, out);
+    }
+}
+
+
+void rbfq::RbfInterpolator::evaluate
+(
+    const PointArray& x,
+    RowMatrix& out
+) const
+{
+    if (options_.anisotropic())
+    {
+        evaluateScaled(options_.scaled(x), out);
+    }
+    else
+    {
+        evaluateScaled(x, out);
     }
 }
 

@@ -190,10 +190,26 @@ struct RbfOptions
     //  stored when they take at most this many MiB (0: never)
     double evaluationCacheMiB;
 
+    //- Factors applied to the x, y and z components of every position
+    //  before the kernel sees it (> 0; all 1: the Euclidean distance).  A
+    //  factor below 1 shortens distances in that direction, so the motion
+    //  spreads further along it (an anisotropic interpolation).  The
+    //  centre values are still reproduced exactly.
+    double distanceScale[3];
+
     //- Construct with the defaults: no polynomial (all directions on when
     //  switched on), automatic solver, no regularization, 1e12, a cache of
-    //  at most 512 MiB
+    //  at most 512 MiB, no distance scaling
     RbfOptions();
+
+    //- Is any distanceScale factor not 1?
+    bool anisotropic() const;
+
+    //- The positions x with the distance scaling applied
+    PointArray scaled(const PointArray& x) const;
+
+    //- The position x with the distance scaling applied
+    Vec3 scaled(const Vec3& x) const;
 
     //- The solver names: automatic, cholesky, indefinite
     static std::vector<std::string> solverNames();
@@ -210,7 +226,7 @@ class RbfInterpolator
 {
     // Private data
 
-        //- Centre positions (reference)
+        //- Centre positions (reference), with the distance scaling applied
         PointArray centres_;
 
         //- The kernel
@@ -368,8 +384,16 @@ class RbfInterpolator
             Eigen::MatrixXd& AC
         ) const;
 
-        //- Evaluate at x into out (one value per fitted column) with
-        //  caller-provided work space
+        //- The interpolant at every row of x, already scaled (three
+        //  columns)
+        void evaluateScaled(const PointArray& x, PointArray& out) const;
+
+        //- The interpolant of every column at every row of x, already
+        //  scaled
+        void evaluateScaled(const PointArray& x, RowMatrix& out) const;
+
+        //- Evaluate at x (already scaled) into out (one value per fitted
+        //  column) with caller-provided work space
         void evaluate
         (
             const Vec3& x,
@@ -480,7 +504,7 @@ public:
             return static_cast<int>(centres_.rows());
         }
 
-        //- The centres
+        //- The centres (with the distance scaling applied)
         const PointArray& centres() const
         {
             return centres_;

@@ -49,7 +49,10 @@ bool rbfq::DenseCholeskySolver::factorize(Eigen::MatrixXd&& A)
         full.triangularView<Eigen::StrictlyLower>() = full.transpose();
         full.diagonal() = diagonal_;
         const Eigen::PartialPivLU<Eigen::MatrixXd> lu(full);
-        rcond_ = lu.rcond();
+        // An exactly zero pivot: singular (the estimate would divide by it)
+        const bool zeroPivot =
+            full.size() && lu.matrixLU().diagonal().cwiseAbs().minCoeff() == 0;
+        rcond_ = zeroPivot ? 0 : lu.rcond();
     }
     return ok_;
 }
