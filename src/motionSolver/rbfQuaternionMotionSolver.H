@@ -66,92 +66,47 @@ Description
     displacement, rotations are about the plane's normal.
 
     Constraint patches: the points of symmetryPlane and symmetry patches
-    slide in their planes (their displacement is projected); with exactly
-    one symmetryPlane patch the centres are mirrored across it too, so that
-    a half-model moves as the whole model would.  Static patches whose
-    condition in pointDisplacement is slip or fixedNormalSlip slide: their
-    points are not centres, their interpolated displacement loses its
-    normal component (reference area-weighted point normals of the patch
-    gathered over all processors; fixedNormalSlip: its n, and only a zero
-    normal fixedValue), and on a curved patch the moved point is put back
-    on the reference patch's faces (rbfq::SlidingSurface: the closest point
-    of the faces' triangles); a point on two sliding patches slides along
-    their intersection (alternating projections), one also on a moving or
-    static patch follows that patch.  The normal motion taken out of the
-    slip points is interpolated into the domain (the motion's kernel, zero
-    at the centres; past 10000 points with a dense system it is left out,
-    with a warning), so the cells next to a slip wall share it as next to
-    a fixed wall.  Cyclic, cyclicAMI and other coupled patches
-    are refused with an error naming the patch, its type and the
-    alternatives.
+    slide in their planes; with exactly one symmetryPlane patch the centres
+    are mirrored across it, so a half-model moves as the whole model would.
+    Static patches whose pointDisplacement condition is slip or
+    fixedNormalSlip slide: their points are not centres, their
+    interpolated displacement loses its normal component, a point of a
+    curved patch is put back on the reference faces (rbfq::SlidingSurface),
+    a point on two sliding patches slides along their intersection, and
+    one also on a moving or static patch follows that patch.  The normal
+    motion taken out is interpolated into the domain (past 10000 points
+    with a dense system it is left out, with a warning).  Cyclic,
+    cyclicAMI and other coupled patches are refused with an error naming
+    the patch, its type and the alternatives.
 
     Axisymmetric (wedge) meshes (one pair of wedge patches) are moved in
-    the meridional plane (rbfq::WedgeFrame): the axis is where the two
-    wedge planes meet, every point maps to the one-cell-thick slab (a, r,
-    R phi) (axial coordinate, radius, angle about the axis), the 2D path
-    moves the slab (rotations about its normal, i.e. in the meridional
-    plane), and every point takes its new (a, r) at its own angle: the
-    points of the wedge planes stay on them and the points on the axis
-    (closer than 1e-6 of the domain) on it, to round-off.  A moving patch
-    may translate along the axis, turn about it (which moves no point: the
-    mesh is the same) and deform in the meridional plane; a
-    solidBodyMotionFunction that moves the axis (a rotation about another
-    axis, a translation off it) or a condition that moves points off
-    their wedge planes is a FatalIOError naming the patch, at the first
-    step that does, before anything is written.  Sliding patches of a
-    wedge mesh (symmetry, slip) slide and mirror in the meridional plane
-    (their normals' meridional parts; slip and curved patches from the
-    patch in the slab).  shapeRepair is not available on wedge meshes.
+    the meridional plane (rbfq::WedgeFrame): every point maps to the
+    one-cell-thick slab (a, r, R phi), the 2D path moves the slab, and
+    every point takes its new (a, r) at its own angle, so points of the
+    wedge planes and of the axis stay on them to round-off.  A moving
+    patch may translate along the axis, turn about it and deform in the
+    meridional plane; a motion that moves the axis or leaves the wedge
+    planes is a FatalIOError naming the patch, before anything is written.
+    shapeRepair is not available on wedge meshes.
 
     Data reduction (thesis section 2.3, after Rendall and Allen): with many
-    boundary points, not every one is a centre.  At the first motion the
-    centres are chosen greedily, in batches of well separated points where
-    the interpolation errs most, until the error at every boundary point is
-    below reductionTolerance times the largest boundary displacement (or
-    twist); when a later step's error passes reselectTolerance, the choice
-    goes on from there (logged).  The error left at the other boundary
-    points is carried into the domain by a correction (modified Shepard
-    weights of the 8 closest boundary points, times a smooth factor that is
-    1 on the walls and 0 beyond correctionRadius), so every wall point
-    still gets exactly its motion.  The chosen centres are written with the
-    time (uniform/rbfQuaternionState), so a restart continues the same
-    motion.  Every processor makes the same choice from the same data; the
-    reduced system is small enough to be held by each.
+    boundary points, the centres are a greedy selection where the
+    interpolation errs most, continued when a step's error passes
+    reselectTolerance; the error left at the other boundary points is
+    carried into the domain by a local correction, so every wall point
+    still gets exactly its motion.  The selection is written with the time,
+    so a restart continues the same motion (doc/keywords.md, Data
+    reduction).
 
-    Shape repair (optional, shapeRepair sub-dictionary): after the
-    interpolation, every cell is split into tetrahedra (one per face edge,
-    with the face and cell centres, the means of their points) and its
-    quality is the smallest size-shape ratio of their maps from the
-    reference mesh (the mean ratio times min(v, 1/v), v the volume ratio,
-    as Knupp's f_ss: 1 for the reference cell, turned; 0 flat; negative
-    inverted).  The cells below minQuality, with layers rings of cells
-    around them, get their points moved by a minimisation of the
-    tetrahedra's regularised inverse mean ratio times a size term, squared
-    (rbfq::ShapeOptimiser, after Escobar et al.'s simultaneous untangling
-    and smoothing; L-BFGS, at most maxIterations iterations, restarted
-    when it stalls): the cells take back their reference shapes and sizes
-    as far as the region's fixed border lets them, and inverted ones are
-    untangled.  A result that leaves the worst tetrahedron worse than the
-    interpolation did is not applied (logged).  Only the
-    points whose every cell is in the region move; the points of moving
-    and static patches keep their motion exactly, 2D columns move together
-    in the plane, points of symmetry patches slide in their planes.  The
-    region is gathered on the master and ordered by reference coordinates,
-    so the result does not depend on the decomposition.  Like the rest it
-    is computed from the interpolated motion of the current time, so a
-    restart repeats it exactly.  It is local and costs nothing where no
-    cell is below minQuality but the quality pass (on the order of an
-    evaluation); the step where a cell first falls below minQuality moves
-    that region's points by more than the boundary moved in the step.
-    It carries motions where every interpolation turns or squeezes a few
-    cells too fast (slatsAndFlaps: the pocket between the slat and the
-    main element's nose, doc/slatsAndFlapsStudy.md); it cannot help where
-    the reference mesh itself is marginal (a cell whose face pyramid is
-    nearly flat before any motion keeps that shape and so does not fall
-    below minQuality).
+    Shape repair (optional, shapeRepair sub-dictionary): the cells whose
+    size-shape quality (Knupp's f_ss of their tetrahedra, from the
+    reference mesh) falls below minQuality, with layers rings around them,
+    get their points moved by an untangling and smoothing optimisation
+    (rbfq::ShapeOptimiser); a result worse in the worst tetrahedron is not
+    applied.  Patch points keep their motion; the result does not depend on
+    the decomposition (doc/keywords.md, shapeRepair; doc/design.md).
 
-    Near-coincident boundary points (closer than 1e-3 of the shortest
-    boundary edge at either) are one centre, the moving patch's first.
+    Near-coincident boundary points are one centre, the moving patch's.
 
     Computed from the reference mesh (points0) and the current boundary
     motion: repeated steps never accumulate drift.
@@ -197,11 +152,12 @@ Usage
         kernel        | RBF kernel (see below)              | word   | no  | WendlandC2
         supportRadius | support radius of a compact kernel  | scalar | no  | the largest distance from a static boundary point to the moving patches (below)
         shapeParameter| shape parameter of a global kernel  | scalar | global kernels |
-        polynomial    | add a linear polynomial to the RBF  | bool   | no  | false (true for multiquadric, thinPlateSpline, rigidMotionRbf)
+        polynomial    | add a linear polynomial to the RBF  | bool   | no  | false (true for multiquadric, thinPlateSpline, linearSpline, rigidMotionRbf)
         solver        | automatic, cholesky or indefinite   | word   | no  | automatic
         regularization| added to the RBF matrix's diagonal  | scalar | no  | 0
         maxConditionNumber | largest accepted condition estimate | scalar | no | 1e12
-        evaluationCache | MiB per processor for the kernel values at the mesh points, stored once instead of computed every step (past it, those of the first points that fit; 0: never) | scalar | no | 512
+        evaluationCache | MiB per processor for the kernel values at the mesh points, stored once (0: never) | scalar | no | 512
+        distanceScaling | factors of the distance's components (below) | vector | no | (1 1 1)
         weight        | hybrid weighting function           | word   | hybrid | Gaussian
         weightShapeParameter | shape parameter of the weight (1/length) | scalar | no | 2 over the moving patches' extent
         hybridBlend   | hybrid: gapAware (w falls to 0 where the closest body switches) or thesis | word | no | gapAware
@@ -226,29 +182,21 @@ Usage
         maxCells      | a larger region is not repaired (a warning) | label | no | 100000
     \endtable
 
-    A dictionary with only movingPatches: the kernel is WendlandC2 and
-    its supportRadius the largest distance from a static boundary point
-    to the closest moving-patch point (measured on the reference points,
-    in the plane of a 2D case, with the mirror images of a symmetry plane;
-    without static patches, from any mesh point), so that the support of
-    the moving boundary reaches the farthest fixed wall: the best radius
-    of four of the six studies to within 5 % (README).  The hybrid's
-    weightShapeParameter is 2 over the diagonal of the moving patches'
-    bounding box (in the plane in 2D; the box correctionRadius and
-    rotationTaper take a quarter of): the Gaussian weight is exp(-1) at
-    half that extent from the wall.  A global kernel still needs its
-    shapeParameter.  The log prints what was chosen:
-    \verbatim
-    rbfQuaternion: kernel WendlandC2 (default), supportRadius 11.2 (default:
-        the largest distance from a static boundary point to the moving
-        patches, in the plane), weightShapeParameter 0.741 (default: 2 over
-        the moving patches' extent 2.7)
-    \endverbatim
-    If that radius leaves the system ill-conditioned, the error says it
-    was the default and names the remedies (supportRadius,
-    maxConditionNumber, reduction on).  A zero default radius (no moving
-    point apart from the static ones) is a FatalIOError asking for
-    supportRadius.
+    A dictionary with only movingPatches: the kernel is WendlandC2, its
+    supportRadius the largest distance from a static boundary point to the
+    moving patches, and the hybrid's weightShapeParameter 2 over the moving
+    patches' extent; the log prints what was chosen, and an ill-conditioned
+    system names the remedies (doc/keywords.md, The smallest dictionary;
+    doc/defaults.md).
+
+    distanceScaling (sx sy sz): the components of every distance are
+    multiplied by these factors before the kernel sees them (on a wedge
+    mesh: axial, radial, circumferential), so a factor below 1 spreads the
+    motion further along that direction, as the directional diffusivity of
+    displacementLaplacian does.  The boundary motion is still reproduced
+    exactly; the default supportRadius is measured in the scaled
+    distances.  Example: a body sliding along x in a channel, with
+    distanceScaling (1 0.1 1), moves whole columns of cells with it.
 
     0/pointDisplacement is optional when every moving patch has its
     motion in movingPatches: without the file, the solver builds the field
@@ -274,27 +222,16 @@ Usage
     lists the patches selected.
 
     checkMotion: every step, before the mesh moves, every cell and face of
-    the moved mesh is checked against polyMesh::checkMeshMotion's criteria
-    with its arithmetic (a cell volume or a face area below VSMALL, a face
-    pyramid below -SMALL, a face more than 90 degrees non-orthogonal), in
-    one pass over the cells and faces and one reduction
-    (rbfQuaternionMotionSolverCheck.C with rbfq::MeshValidity's rules; its
-    geometry fields, 48 bytes a face and 32 a cell, are kept between
-    steps).  The warning or the FatalError
-    names the time and counts the invalid cells, the wrong face pyramids
-    (as checkMesh counts them), the faces of zero area and the faces more
-    than 90 degrees non-orthogonal, and gives the centre of the worst
-    invalid cell (the smallest ratio of moved to previous volume) with its
-    distances to the two closest moving or static patches (the same in
-    parallel as in serial).  checkMesh's other checks (aspect
-    ratio, skewness, ...) are not part of it, as they are not of
-    checkMeshMotion.  With the debug switch (DebugSwitches { rbfQuaternion
-    1; } and libs ("librbfQuaternion.so") in system/controlDict) every step
-    runs checkMeshMotion as well, logs both verdicts and times and stops
-    if they differ.
+    the moved mesh is checked with polyMesh::checkMeshMotion's criteria and
+    arithmetic (rbfq::MeshValidity), in one pass and one reduction.  The
+    warning or FatalError names the time, counts the invalid cells, wrong
+    face pyramids, zero-area and over-90-degree faces, and locates the
+    worst cell (doc/keywords.md, Motion check).
 
     Kernels: global (shapeParameter): Gaussian, multiquadric,
-    inverseQuadratic, inverseMultiquadric, exponential, thinPlateSpline;
+    inverseQuadratic, inverseMultiquadric, exponential; no parameter:
+    thinPlateSpline, linearSpline (r: piecewise linear along a line, for
+    large compressions);
     compact (supportRadius): WendlandC0, WendlandC2, WendlandC4, WendlandC6,
     CTPSC0, CTPSC1, CTPSC2a, CTPSC2b.  For the largest rotations with
     rigidMotionRbf, CTPSC0 ((1 - xi)^5, a cusp at the centres) with a wide
@@ -310,21 +247,9 @@ Usage
     stops with the condition estimate and the remedies, before the mesh
     moves.
 
-    Log: one line at set-up (centres, set-up time), one per step (the step
-    is the time index, which goes on across a restart), the times of the
-    shape repair (with shapeRepair: its quality pass, and the repair where
-    it acts, which also logs a line of its own) and of the motion check
-    among the total's:
-    \verbatim
-    rbfQuaternion: step <i> time <t>: solve <s> s, evaluate <s> s, ...
-        ..., total <s> s (check <s> s), max boundary displacement <d>
-    rbfQuaternion: shape repair at time <t>: <n> cells below minQuality
-        0.2, region <n> cells, <n> points free, worst quality <q> -> <q>,
-        <n> iterations, <s> s
-    rbfQuaternion: step <i> time <t>: ..., total <s> s (shape repair
-        <s> s, check <s> s), ...
-    \endverbatim
-    (Costs: doc/aircraftBenchmark.md.)
+    Log: one line at set-up, one per step (time index, solve, evaluate,
+    repair and check times, the largest boundary displacement); the shape
+    repair logs a line where it acts (doc/keywords.md).
 
 SourceFiles
     rbfQuaternionMotionSolver.C
