@@ -133,6 +133,7 @@ void Foam::rbfQuaternionMotionSolver::defaultLengths
         !(
             settings.reduction.correctionRadius <= 0
          || settings.rotationTaper < 0
+         || settings.rotationReach < 0
          || settings.weightParameters.shapeParameter < 0
         )
     )
@@ -156,6 +157,13 @@ void Foam::rbfQuaternionMotionSolver::defaultLengths
     if (settings.rotationTaper < 0)
     {
         settings.rotationTaper = quarter;
+    }
+    if (settings.rotationReach < 0)
+    {
+        // A twentieth of the extent: rigidMotionRbf's rotations fade into
+        // the rbf method's displacements from there where bodies turn
+        // differently (doc/method.md section 3c)
+        settings.rotationReach = 0.2*quarter;
     }
     if (settings.weightParameters.shapeParameter < 0)
     {

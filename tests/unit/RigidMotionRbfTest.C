@@ -243,6 +243,84 @@ TEST(RigidMotionRbf, ShiftedCaseGivesTheSameMotion)
 }
 
 
+TEST(RigidMotionRbf, RotationReachKeepsTheBoundaryAndBecomesRbfFarAway)
+{
+    // Two bodies turning differently inside a fixed circle of radius 8;
+    // rotationReach 0.5: within 0.5 of a body the twist, beyond 1.5 the
+    // rbf method's displacement (same kernel and polynomial)
+    const rbfq::Vec3 z(0, 0, 1);
+    rbfq::PointArray centres, points;
+    std::vector<int> body;
+    twoBodies(rbfq::Vec3(-2, 0, 0), rbfq::Vec3(2, 0.5, 0), centres, body);
+    std::mt19937 gen(7);
+    std::uniform_real_distribution<double> u(-5.5, 5.5);
+    points.resize(400, 3);
+    for (int i = 0; i < points.rows(); ++i)
+    {
+        points.row(i) << u(gen), u(gen), 0;
+    }
+    rbfq::PointArray all(centres.rows() + points.rows(), 3);
+    all << centres, points;
+
+    rbfq::PointArray disp;
+    std::vector<rbfq::RigidMotion> motions;
+    centreMotions
+    (
+        centres, body,
+        turnAbout(rbfq::Vec3(-2.3, 0, 0), z, 50*deg),
+        turnAbout(rbfq::Vec3(2.4, 0.5, 0), z, -30*deg),
+        disp, motions
+    );
+
+    rbfq::MeshMotion::Settings reach = settings2D("rigidMotionRbf");
+    reach.rotationReach = 0.5;
+    rbfq::MeshMotion withReach(centres, all, reach, body);
+    rbfq::MeshMotion plain(centres, all, settings2D("rigidMotionRbf"), body);
+    rbfq::MeshMotion rbf(centres, all, settings2D("rbf"), body);
+    rbfq::PointArray a, b, c;
+    rbfq::MeshMotion::Timings timings;
+    withReach.solve(disp, motions, a, timings);
+    plain.solve(disp, motions, b, timings);
+    rbf.solve(disp, motions, c, timings);
+
+    // Every centre exactly where its body (or the wall) takes it
+    EXPECT_LT((a.topRows(centres.rows()) - disp).cwiseAbs().maxCoeff(), 1e-10);
+
+    // Points near a body take the twist, far ones the rbf displacement
+    int nNear = 0, nFar = 0;
+    for (Eigen::Index i = centres.rows(); i < all.rows(); ++i)
+    {
+        double d = 1e300;
+        for (Eigen::Index j = 0; j < centres.rows(); ++j)
+        {
+            if (body[j] >= 0)
+            {
+                d = std::min(d, (all.row(i) - centres.row(j)).norm());
+            }
+        }
+        if (d < 0.5)
+        {
+            ++nNear;
+            EXPECT_LT((a.row(i) - b.row(i)).norm(), 1e-12) << i;
+        }
+        else if (d > 1.5)
+        {
+            ++nFar;
+            EXPECT_LT((a.row(i) - c.row(i)).norm(), 1e-12) << i;
+        }
+    }
+    EXPECT_GT(nNear, 5);
+    EXPECT_GT(nFar, 100);
+    // and the two fields do differ there, so the checks above mean something
+    EXPECT_GT((b - c).cwiseAbs().maxCoeff(), 0.05);
+
+    // The share: 1 to R, smoothstep down to 0 at 3 R
+    EXPECT_EQ(rbfq::RigidMotionRbfMethod::reachShare(0.5, 0.5), 1.0);
+    EXPECT_DOUBLE_EQ(rbfq::RigidMotionRbfMethod::reachShare(0.7, 0.5), 1 - 0.04*(3 - 0.4));
+    EXPECT_EQ(rbfq::RigidMotionRbfMethod::reachShare(1.5, 0.5), 0.0);
+}
+
+
 TEST(RigidMotionRbf, CommonMotionIsRigidEverywhere3D)
 {
     // Centres on a sphere and a cube's surface, every one with the same

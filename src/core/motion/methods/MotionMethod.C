@@ -37,7 +37,8 @@ rbfq::MotionSettings::MotionSettings()
     weight("Gaussian"),
     weightParameters(),
     hybridBlend("gapAware"),
-    rotationTaper(0)
+    rotationTaper(0),
+    rotationReach(0)
 {}
 
 

@@ -124,6 +124,12 @@ struct MotionSettings
     //  turns differently (RotationTaper); 0: no taper
     double rotationTaper;
 
+    //- rigidMotionRbf: where bodies turn differently, the rotations fade
+    //  into the rbf method's displacements between this distance from the
+    //  moving patches and three times it (0: nowhere; negative, the
+    //  default: the caller sets it from the geometry)
+    double rotationReach;
+
     //- Defaults: hybrid, WendlandC2, Gaussian weight, gapAware, no taper
     MotionSettings();
 };

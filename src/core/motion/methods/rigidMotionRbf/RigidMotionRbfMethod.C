@@ -9,6 +9,9 @@ License
 #include "Twist.H"
 #include "stopWatch.H"
 
+#include "PointSearch.H"
+
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -48,8 +51,44 @@ rbfq::RigidMotionRbfMethod::RigidMotionRbfMethod(const MethodContext& context)
     moment_(context.centres.rows(), Vec3::Zero()),
     omegaNow_(context.centres.rows(), Vec3::Zero()),
     alpha_(context.centres.rows(), 1.0),
-    field_()
-{}
+    field_(),
+    reach_(context.settings.rotationReach > 0 ? context.settings.rotationReach : 0),
+    pointShare_(),
+    bodies_(context.centreBodies),
+    mismatch_(0)
+{
+    if (reach_ <= 0 || context.centreBodies.empty())
+    {
+        return;
+    }
+    // The moving centres (body labels >= 0)
+    std::vector<int> moving;
+    for (std::size_t j = 0; j < context.centreBodies.size(); ++j)
+    {
+        if (context.centreBodies[j] >= 0)
+        {
+            moving.push_back(static_cast<int>(j));
+        }
+    }
+    if (moving.empty())
+    {
+        return;
+    }
+    PointArray at(moving.size(), 3);
+    for (std::size_t k = 0; k < moving.size(); ++k)
+    {
+        at.row(k) = context.centres.row(moving[k]);
+    }
+    const PointSearch tree(at);
+    pointShare_.resize(points_.rows());
+    for (Eigen::Index i = 0; i < points_.rows(); ++i)
+    {
+        pointShare_[i] = reachShare
+        (
+            tree.nearest(points_.row(i).transpose()).second, reach_
+        );
+    }
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -57,7 +96,7 @@ rbfq::RigidMotionRbfMethod::RigidMotionRbfMethod(const MethodContext& context)
 rbfq::MethodKeywords rbfq::RigidMotionRbfMethod::keywords()
 {
     MethodKeywords k;
-    k.names = {"rotationTaper"};
+    k.names = {"rotationTaper", "rotationReach"};
     k.read = &RigidMotionRbfMethod::readKeywords;
     k.polynomialByDefault = true;
     return k;
@@ -79,6 +118,31 @@ void rbfq::RigidMotionRbfMethod::readKeywords
             "rotationTaper must be >= 0 (a length; 0: no taper)"
         );
     }
+    s.rotationReach = source.getScalar("rotationReach", -1);
+    if
+    (
+        source.found("rotationReach")
+     && !(s.rotationReach >= 0 && s.rotationReach < 1e300)
+    )
+    {
+        throw InputError
+        (
+            "rotationReach",
+            "rotationReach must be >= 0 and finite (a length; 0: the"
+            " rotations reach everywhere)"
+        );
+    }
+}
+
+
+double rbfq::RigidMotionRbfMethod::reachShare(double D, double reach)
+{
+    if (reach <= 0 || D <= reach)
+    {
+        return 1;
+    }
+    const double x = (D - reach)/(2*reach);
+    return x >= 1 ? 0 : 1 - x*x*(3 - 2*x);
 }
 
 
@@ -90,9 +154,15 @@ std::string rbfq::RigidMotionRbfMethod::type() const
 
 std::string rbfq::RigidMotionRbfMethod::description() const
 {
+    std::ostringstream reach;
+    reach.precision(3);
+    if (reach_ > 0)
+    {
+        reach << ", rotation reach " << reach_;
+    }
     if (taper_.length() <= 0)
     {
-        return ", no rotation taper";
+        return ", no rotation taper" + reach.str();
     }
     std::size_t nNear = 0;
     for (int j = 0; j < nCentres(); ++j)
@@ -102,7 +172,7 @@ std::string rbfq::RigidMotionRbfMethod::description() const
     std::ostringstream os;
     os.precision(3);
     os  << ", rotation taper " << taper_.length() << " (" << nNear
-        << " centres near another body)";
+        << " centres near another body)" << reach.str();
     return os.str();
 }
 
@@ -175,9 +245,56 @@ void rbfq::RigidMotionRbfMethod::solve
         );
     }
 
+    // With rotationReach: how far the moving bodies' mean rotations differ
+    mismatch_ = 0;
+    if (!pointShare_.empty())
+    {
+        std::vector<int> labels;
+        std::vector<Vec3> sum;
+        std::vector<int> count;
+        for (int j = 0; j < n; ++j)
+        {
+            if (bodies_[j] < 0)
+            {
+                continue;
+            }
+            const std::size_t b = static_cast<std::size_t>
+            (
+                std::find(labels.begin(), labels.end(), bodies_[j])
+              - labels.begin()
+            );
+            if (b == labels.size())
+            {
+                labels.push_back(bodies_[j]);
+                sum.push_back(Vec3::Zero());
+                count.push_back(0);
+            }
+            sum[b] += omegaNow_[j];
+            ++count[b];
+        }
+        for (std::size_t a = 0; a < labels.size(); ++a)
+        {
+            for (std::size_t b = a + 1; b < labels.size(); ++b)
+            {
+                const double d =
+                    (sum[a]/count[a] - sum[b]/count[b]).norm()
+                   /RotationTaper::fullMismatch;
+                mismatch_ = std::max(mismatch_, std::min(d, 1.0));
+            }
+        }
+    }
+
+    // Where they differ: the centre displacements too (columns 6 to 8)
+    const bool blend = mismatch_ > 0;
+    if (blend)
+    {
+        xi.conservativeResize(n, stateSize + 3);
+        xi.rightCols(3) = centreDisplacements;
+    }
+
     // Only the components that are not zero everywhere (2D: three)
     std::vector<int> active;
-    for (int c = 0; c < stateSize; ++c)
+    for (int c = 0; c < xi.cols(); ++c)
     {
         if (xi.col(c).cwiseAbs().maxCoeff() > 0)
         {
@@ -217,10 +334,10 @@ void rbfq::RigidMotionRbfMethod::solve
         interpolator_->evaluateAtPoints(field_);
         timings.evaluate = watch.lap();
 
-        double full[stateSize];
+        double full[stateSize + 3];
         for (Eigen::Index i = 0; i < points_.rows(); ++i)
         {
-            for (int c = 0; c < stateSize; ++c)
+            for (int c = 0; c < stateSize + 3; ++c)
             {
                 full[c] = 0;
             }
@@ -228,8 +345,15 @@ void rbfq::RigidMotionRbfMethod::solve
             {
                 full[active[k]] = field_(i, k);
             }
-            const Vec3 w(full[0], full[1], full[2]);
-            const Vec3 v(full[3], full[4], full[5]);
+            Vec3 w(full[0], full[1], full[2]);
+            Vec3 v(full[3], full[4], full[5]);
+            if (blend && pointShare_[i] < 1)
+            {
+                // The twist (s omega, s v + (1 - s) d)
+                const double s = 1 - (1 - pointShare_[i])*mismatch_;
+                w *= s;
+                v = s*v + (1 - s)*Vec3(full[6], full[7], full[8]);
+            }
             const Vec3 y(points_.row(i).transpose() - origin_);
             displacement.row(i) = twist::displacement(w, v, y).transpose();
         }

@@ -54,6 +54,26 @@ Description
     with the polynomial (the default for this method), a motion common to
     all centres moves every point rigidly to round-off.
 
+    Far from the moving bodies, where the twists of bodies that turn
+    differently mix (a slat and flaps beside a fixed main element), the
+    mixture acts through the lever arm to the bodies' hinges and moves
+    cells that the rbf method would leave nearly still.  With rotationReach
+    R, a point at distance D from the closest moving centre takes the
+    share
+
+        s = 1 - (1 - r(D)) m,   r(D) = 1 up to R, smoothly (C1) to 0 at 3 R,
+
+    of the interpolated twist and 1 - s of the rbf interpolation of the
+    displacements (the twist (s omega, s v + (1 - s) d)), with m in [0, 1]
+    how far the moving bodies' mean rotations differ (their largest
+    pairwise difference over 1 degree, capped at 1).  So a single body, or
+    bodies that turn alike, move exactly as without it (m = 0: the leaf,
+    a whole airfoil turning); s is 1 at every moving centre and the static
+    centres do not move in either field, so the boundary is still
+    reproduced exactly; s depends on reference distances and differences
+    of rotations only: origin-independent, the same in parallel, after a
+    restart, and continuous in time.
+
     Continuity in time: the branch of each centre's rotation is chosen
     closest to its previous step's, so a rotation goes past 180 degrees
     without a flip.  That is the method's only memory (state()): the motion
@@ -107,9 +127,25 @@ class RigidMotionRbfMethod
         //- Scratch: the interpolated components at the points
         RowMatrix field_;
 
+        //- rotationReach (0: off)
+        double reach_;
+
+        //- Per point: the share of the interpolated rigid motion it takes
+        //  where the moving bodies turn differently (1 within reach_ of
+        //  the moving centres, falling smoothly to 0 at three times it);
+        //  the rest is the rbf method's displacement.  Empty: 1 everywhere.
+        std::vector<double> pointShare_;
+
+        //- The body of every centre (the caller's labels; < 0: static)
+        std::vector<int> bodies_;
+
+        //- How far the moving bodies' rotations disagree at the last step,
+        //  in [0, 1] (1: by a degree or more)
+        double mismatch_;
+
 
     //- Read rotationTaper into s (negative, its default: the caller sets
-    //  it from the geometry)
+    //  it from the geometry) and rotationReach
     static void readKeywords(const KeywordSource& source, MotionSettings& s);
 
 
@@ -125,6 +161,10 @@ public:
     //  (a motion common to every centre, a rigid motion of the whole
     //  domain, is then reproduced exactly)
     static MethodKeywords keywords();
+
+    //- The share of the rigid motion at distance D from the moving
+    //  centres: 1 up to reach, smoothly (C1) down to 0 at 3 reach
+    static double reachShare(double D, double reach);
 
     virtual std::string type() const;
 
