@@ -37,6 +37,13 @@ parts would touch if they went on):
            edge: turning twice as fast as flap1, it moves at the slot as
            flap1 does (to first order), as if it were hinged on flap1
 
+and of its carried variant (slatsAndFlaps' Allrun -carried), where flap2
+is carried by flap1 and turns about a hinge of its own on flap1:
+
+    flap2  (carried) 0.02 behind and 0.06 below flap1's trailing edge, as
+           flap1's hinge is placed against the main element's, in the
+           reference position (it moves with flap1)
+
 Usage
     airfoil.py [-o FILE.geo] [-info]
 
@@ -70,7 +77,11 @@ GAP = 0.015             # smallest distance between neighbours
 # relative to the trailing edge ahead of them (the slat's own)
 SETTING = {"slat": 25.0, "flap1": 20.0, "flap2": 40.0}
 DOWN = {"slat": 1, "flap1": -1, "flap2": -1}
-HINGE = {"slat": (0.04, -0.08), "flap1": (0.02, -0.06)}
+HINGE = {"slat": (0.04, -0.08), "flap1": (0.02, -0.06),
+         "flap2Carried": (0.02, -0.06)}
+# The carried variant: flap1 at its rate, flap2 turning against flap1 at the
+# same rate (its deflection is the sum of the two)
+CARRIED = {"flap1": 20.0, "flap2Carried": 20.0}
 
 N_SIDE = 120            # points per surface (cosine spaced)
 
@@ -230,6 +241,9 @@ def build():
     slot = (te(flap1)[0], te(flap1)[1] - 0.5*GAP)
     hinge["flap2"] = (0.5*(hinge["flap1"][0] + slot[0]),
                       0.5*(hinge["flap1"][1] + slot[1]))
+    # The carried variant's own hinge of flap2, on flap1
+    hinge["flap2Carried"] = (te(flap1)[0] + HINGE["flap2Carried"][0],
+                             te(flap1)[1] + HINGE["flap2Carried"][1])
     return shapes, hinge
 
 
@@ -259,6 +273,8 @@ def info():
     print("Hinges:")
     for k in SETTING:
         print("  %-6s (%.6f %.6f 0)" % (k, hinge[k][0], hinge[k][1]))
+    print("  flap2, carried by flap1 (Allrun -carried): its own hinge"
+          " (%.6f %.6f 0)" % hinge["flap2Carried"])
     # As slatsAndFlaps moves them: all together, the largest setting at
     # 1 degree per step, the others in proportion
     steps = int(max(SETTING.values()))
@@ -284,6 +300,22 @@ def info():
                   % (touch[1] + (touch[0], ", ".join(
                       "%s %.1f" % (k, a*touch[0]/steps)
                       for k, a in SETTING.items()))))
+    # The carried variant: flap2 turned about its own hinge, then carried
+    # by flap1's turn about flap1's hinge; the slot between the two flaps
+    for sign, name in ((1, "down"), (-1, "up")):
+        gaps = []
+        while len(gaps) < 4*steps and (not gaps or gaps[-1] > 0):
+            i = len(gaps) + 1
+            a1 = DOWN["flap1"]*sign*CARRIED["flap1"]*i/steps
+            a2 = DOWN["flap2"]*sign*CARRIED["flap2Carried"]*i/steps
+            f1 = rotate(shapes["flap1"], hinge["flap1"], a1)
+            f2 = rotate(rotate(shapes["flap2"], hinge["flap2Carried"], a2),
+                        hinge["flap1"], a1)
+            gaps.append(distance(f1, f2))
+        print("Carried flap2, the flap1-flap2 slot on the way %s: smallest"
+              " %.4f to the setting; %s" % (name, min(gaps[:steps]),
+              "going on: touch at step %d" % len(gaps) if gaps[-1] <= 0
+              else "%.4f to step %d" % (min(gaps), len(gaps))))
 
 
 # The .geo ---------------------------------------------------------------------
