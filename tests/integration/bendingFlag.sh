@@ -1,0 +1,147 @@
+#!/bin/bash
+#------------------------------------------------------------------------------
+# tutorials/bendingFlag on its coarse mesh, in fresh copies: the flag's
+# prescribed bending, handed to the motion solver by OpenFOAM's
+# timeVaryingMappedFixedValue condition from the boundary data that
+# flagMotion.py writes (no compiled code), 8 steps (tip deflection 0.04):
+#   - rbf (the tutorial's setting) and displacementLaplacian (-laplacian):
+#     the run succeeds, checkMesh at step 8 finds no invalid cell, every
+#     point of the flag is where flagMotion.py's formula puts it (to 1e-12
+#     of the flag's length), the cylinder's, the walls', the inlet's and the
+#     outlet's points have not moved;
+#   - the formula itself against a slow, obviously right form: the tip
+#     centre's displacement by a 200000-interval midpoint sum of the bent
+#     centreline's direction, and the tip face kept straight, 0.02 long
+#     and turned by the tip slope;
+#   - a method name the library does not know: Allrun passes it on, and the
+#     solver's own error names it and the methods there are.
+#------------------------------------------------------------------------------
+# shellcheck disable=SC1091
+. "$(dirname "$0")/testFunctions"
+
+steps=8
+
+rbf="$(freshCase bendingFlag bendingFlagRbf)"
+lap="$(freshCase bendingFlag bendingFlagLaplacian)"
+
+if (cd "$rbf" && ./Allrun -coarse -steps "$steps" > log.Allrun 2>&1)
+then
+    pass "Allrun -coarse -steps $steps (rbf)"
+else
+    fail "Allrun -coarse -steps $steps (see $rbf/log.Allrun)"
+    tail -20 "$rbf/log.Allrun"
+fi
+
+# The Laplacian on the same mesh (the mesh made once)
+if mkdir -p "$lap/constant" && cp -r "$rbf/constant/polyMesh" "$lap/constant/" \
+    && cp "$rbf/log.checkMesh" "$lap/" \
+    && (cd "$lap" && ./Allrun -noMesh -laplacian -steps "$steps" > log.Allrun 2>&1)
+then
+    pass "Allrun -noMesh -laplacian -steps $steps"
+else
+    fail "Allrun -laplacian (see $lap/log.Allrun)"
+    tail -20 "$lap/log.Allrun"
+fi
+
+for c in "$rbf" "$lap"
+do
+    log="$c/log.checkMesh.latestTime"
+    if grep -q "^Time = $steps\$" "$log" 2> /dev/null \
+        && ! grep -qE '\*\*\*(Zero or negative cell volume|Error in face pyramids)' "$log"
+    then
+        pass "$(basename "$c"): checkMesh at step $steps: no invalid cell"
+    else
+        fail "$(basename "$c"): checkMesh at step $steps (see $log)"
+    fi
+done
+
+# The flag where the formula puts it, the other patches fixed
+for c in "$rbf" "$lap"
+do
+    if PYTHONPATH="$RBFQ_TOP/tests/integration:$c" /usr/bin/python3 - "$c" "$steps" <<'PYEOF'
+import sys
+from foamPoints import read_points, patch_points
+import flagMotion
+
+case, steps = sys.argv[1], int(sys.argv[2])
+p0 = read_points(case + '/constant/polyMesh/points')
+p = read_points(case + '/%d/polyMesh/points' % steps)
+
+flag = patch_points(case, 'flag')
+frame = flagMotion.Frame([p0[i] for i in flag])
+bending = flagMotion.Bending(frame.length, steps * 0.005)
+err = moved = 0
+for i in flag:
+    d = bending.displacement(*frame.coordinates(p0[i]))
+    err = max(err, abs(p0[i][0] + d[0] - p[i][0]), abs(p0[i][1] + d[1] - p[i][1]),
+              abs(p0[i][2] - p[i][2]))
+    moved = max(moved, abs(p[i][1] - p0[i][1]))
+print('  flag: %d points, largest rise %.6f, largest error %.2e'
+      % (len(flag), moved, err))
+ok = moved > 0.035 and err < 1e-12 * frame.length
+
+for name in ('cylinder', 'walls', 'inlet', 'outlet'):
+    points = patch_points(case, name)
+    worst = max(abs(a - b) for i in points for a, b in zip(p0[i], p[i]))
+    print('  %s: %d points, largest displacement %.2e' % (name, len(points), worst))
+    ok = ok and worst < 1e-15
+sys.exit(0 if ok else 1)
+PYEOF
+    then
+        pass "$(basename "$c"): flag points on the formula, other patches fixed"
+    else
+        fail "$(basename "$c"): flag points or fixed patches"
+    fi
+done
+
+# The formula against a slow form of it
+if PYTHONPATH="$rbf" /usr/bin/python3 - <<'PYEOF'
+import math
+import flagMotion
+
+L, delta = 0.35, 0.2
+b = flagMotion.Bending(L, delta)
+n = 200000
+dx = dy = 0.0
+for k in range(n):
+    s = (k + 0.5) * L / n
+    u = 3 * delta * s * (2 * L - s) / (2 * L**3)     # w'(s)
+    phi = math.atan(u)
+    dx += (math.cos(phi) - 1) * L / n
+    dy += math.sin(phi) * L / n
+tx, ty = b.displacement(L, 0.0)
+err = max(abs(tx - dx), abs(ty - dy))
+# the tip face: its corners 0.02 apart, along the normal of the tip slope
+lo = b.displacement(L, -0.01)
+hi = b.displacement(L, 0.01)
+ex, ey = hi[0] - lo[0], 0.02 + hi[1] - lo[1]
+phiTip = math.atan(1.5 * delta / L)
+face = max(abs(math.hypot(ex, ey) - 0.02),
+           abs(ex + 0.02 * math.sin(phiTip)), abs(ey - 0.02 * math.cos(phiTip)))
+root = max(map(abs, b.displacement(0.0, 0.01) + b.displacement(-1e-9, -0.01)))
+print('  tip (%.9f %.9f), midpoint sum differs by %.1e; tip face %.1e, root %.1e'
+      % (tx, ty, err, face, root))
+assert err < 1e-9 and face < 1e-15 and root == 0 and ty < delta
+PYEOF
+then
+    pass "flagMotion.py's formula: the tip against a midpoint sum, the tip face rigid"
+else
+    fail "flagMotion.py's formula"
+fi
+
+# Any method name reaches the solver, which refuses an unknown one itself
+bad="$(freshCase bendingFlag bendingFlagUnknownMethod)"
+mkdir -p "$bad/constant" && cp -r "$rbf/constant/polyMesh" "$bad/constant/" \
+    && cp "$rbf/log.checkMesh" "$bad/"
+if (cd "$bad" && ./Allrun -noMesh -steps 1 -method noSuchMethod > log.Allrun 2>&1)
+then
+    fail "Allrun -method noSuchMethod succeeded"
+elif grep -q noSuchMethod "$bad/log.moveDynamicMesh" 2> /dev/null \
+    && grep -q rigidMotionRbf "$bad/log.moveDynamicMesh"
+then
+    pass "-method noSuchMethod: the solver's error names it and the valid methods"
+else
+    fail "-method noSuchMethod: no solver error naming it (see $bad/log.Allrun)"
+fi
+
+finish
