@@ -168,7 +168,7 @@ Usage
         maxCentres    | most centres the selection takes   | label  | no  | 4000
         correctionRadius | reach of the wall correction    | scalar | no  | a quarter of the moving patches' extent
         correctionNeighbours | boundary points per correction stencil | label | no | 8
-        rotationTaper | rigidMotionRbf: reach of the rotations' taper near another body, or a part of its own, that turns differently (0: none) | scalar | no | a quarter of the moving patches' extent
+        rotationTaper | rigidMotionRbf: reach of the rotations' taper near another body that turns differently (0: none) | scalar | no | a quarter of the moving patches' extent
         rotationReach | rigidMotionRbf: where bodies turn differently, beyond this distance from the moving patches the rotations fade (to 3 times it) into the rbf method's displacements (0: nowhere) | scalar | no | a twentieth of the moving patches' extent
         checkMotion   | a step that gives an invalid mesh: warn, stop (FatalError, mesh not moved) or none | word | no | warn
         shapeRepair   | repair the cells the interpolation left badly shaped (below) | dict | no | none

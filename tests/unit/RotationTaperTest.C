@@ -177,68 +177,6 @@ TEST(RotationTaper, BodiesTurningAlikeOrFarApartKeepTheirRotation)
 }
 
 
-TEST(RotationTaper, ABendingBodyHandsOverLessRotationThanARigidOne)
-{
-    // A plate of length 1 (one body) above a fixed wall (another, 1 away:
-    // beyond the taper length), bent as a cantilever: each section turned
-    // by the local slope of w = delta s^2 (3 - s)/2, phi = 1.5 delta
-    // s (2 - s); then the same plate turned rigidly by the tip's angle
-    const int nPlate = 101;
-    rbfq::PointArray c(nPlate + 50, 3);
-    std::vector<int> body(c.rows());
-    for (int i = 0; i < nPlate; ++i)
-    {
-        c.row(i) << 0.01*i, 1, 0;
-        body[i] = 0;
-    }
-    for (int i = 0; i < 50; ++i)
-    {
-        c.row(nPlate + i) << 0.02*i, 0, 0;
-        body[nPlate + i] = -1;
-    }
-    const rbfq::RotationTaper taper(c, body, 0.25);
-    EXPECT_EQ(taper.nNear(50), 0);
-    EXPECT_GT(taper.nOwn(50), 10);
-
-    const double delta = 0.2;
-    std::vector<rbfq::Vec3> bent(c.rows(), rbfq::Vec3::Zero());
-    std::vector<rbfq::Vec3> rigid(c.rows(), rbfq::Vec3::Zero());
-    for (int i = 0; i < nPlate; ++i)
-    {
-        const double sx = 0.01*i;
-        bent[i] = rbfq::Vec3(0, 0, std::atan(1.5*delta*sx*(2 - sx)));
-        rigid[i] = rbfq::Vec3(0, 0, std::atan(1.5*delta));
-    }
-    std::vector<double> alpha;
-    taper.shares(rigid, alpha);
-    for (const double a : alpha)
-    {
-        EXPECT_EQ(a, 1.0);
-    }
-    taper.shares(bent, alpha);
-    // The sections 0.25 apart differ by up to 0.13 rad, far past a
-    // degree; least near the tip, where the curvature vanishes
-    double mean = 0;
-    for (int i = 0; i < nPlate; ++i)
-    {
-        EXPECT_LT(alpha[i], i < 50 ? 0.15 : 0.9) << i;
-        EXPECT_GE(alpha[i], 0.0) << i;
-        mean += alpha[i]/nPlate;
-    }
-    EXPECT_LT(mean, 0.4);
-    // A gentle bend (a tenth of a degree over the plate) is left alone
-    for (int i = 0; i < nPlate; ++i)
-    {
-        bent[i] = rbfq::Vec3(0, 0, 1e-4*bent[i][2]/std::atan(1.5*delta));
-    }
-    taper.shares(bent, alpha);
-    for (int i = 0; i < nPlate; ++i)
-    {
-        EXPECT_GT(alpha[i], 0.99) << i;
-    }
-}
-
-
 TEST(RotationTaper, LengthZeroIsNoTaper)
 {
     rbfq::PointArray c;

@@ -46,14 +46,6 @@ Description
     Bodies are the caller's labels (each moving patch one body, the static
     patches one, label -1); no labels: each centre is its own body.
 
-    A body that deforms (a flag bending, a membrane) turns differently
-    along itself, and its rotation data vary as across a gap: the same
-    rule applies within a body, against probes of the centre's own body
-    (at most maxProbes per body, every k-th of its centres) within the
-    taper length.  A rigid body's centres turn alike (m = 0): its shares
-    stay 1.  A strongly deforming body hands the interpolation little of
-    its rotations, and the method turns into the rbf method there.
-
     The taper depends only on distances and on differences of rotations:
     shifting or turning the whole case changes nothing.  Set up once (one
     k-d tree per body: BodySearch); per step it costs O(centres x nearby
@@ -81,9 +73,6 @@ public:
     //- Rotation difference at which another body counts in full (1 degree)
     static const double fullMismatch;
 
-    //- Most probes of its own body a centre is compared with
-    static const int maxProbes;
-
 
 private:
 
@@ -95,10 +84,6 @@ private:
         //- Per centre: the closest centre of each other body within length_,
         //  and its distance
         std::vector<std::vector<std::pair<int, double>>> near_;
-
-        //- Per centre: the probes of its own body within length_, and
-        //  their distances
-        std::vector<std::vector<std::pair<int, double>>> own_;
 
 
 public:
@@ -117,9 +102,6 @@ public:
 
     //- Number of other bodies within the taper length of centre j
     int nNear(int j) const { return static_cast<int>(near_[j].size()); }
-
-    //- Number of probes of its own body within the taper length of j
-    int nOwn(int j) const { return static_cast<int>(own_[j].size()); }
 
     //- The share alpha_j in [0, 1] of every centre's rotation vector
     void shares

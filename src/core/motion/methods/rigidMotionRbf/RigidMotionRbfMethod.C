@@ -282,6 +282,31 @@ void rbfq::RigidMotionRbfMethod::solve
                 mismatch_ = std::max(mismatch_, std::min(d, 1.0));
             }
         }
+        // A body that deforms turns differently along itself: each centre
+        // against its body's mean
+        for (int j = 0; j < n; ++j)
+        {
+            if (bodies_[j] < 0)
+            {
+                continue;
+            }
+            const std::size_t b = static_cast<std::size_t>
+            (
+                std::find(labels.begin(), labels.end(), bodies_[j])
+              - labels.begin()
+            );
+            const double d =
+                (omegaNow_[j] - sum[b]/count[b]).norm()
+               /RotationTaper::fullMismatch;
+            mismatch_ = std::max(mismatch_, std::min(d, 1.0));
+        }
+    }
+
+    // Bodies that turn alike differ by round-off only: not a mismatch (a
+    // jump of at most 1e-9 of the share, and no extra columns to fit)
+    if (mismatch_ < 1e-9)
+    {
+        mismatch_ = 0;
     }
 
     // Where they differ: the centre displacements too (columns 6 to 8)

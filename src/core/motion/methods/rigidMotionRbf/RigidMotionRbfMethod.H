@@ -55,9 +55,10 @@ Description
     all centres moves every point rigidly to round-off.
 
     Far from the moving bodies, where the twists of bodies that turn
-    differently mix (a slat and flaps beside a fixed main element), the
-    mixture acts through the lever arm to the bodies' hinges and moves
-    cells that the rbf method would leave nearly still.  With rotationReach
+    differently mix (a slat and flaps beside a fixed main element, the
+    sections of a bending flag), the mixture acts through the lever arm to
+    their pivots and moves cells that the rbf method would leave nearly
+    still.  With rotationReach
     R, a point at distance D from the closest moving centre takes the
     share
 
@@ -65,10 +66,12 @@ Description
 
     of the interpolated twist and 1 - s of the rbf interpolation of the
     displacements (the twist (s omega, s v + (1 - s) d)), with m in [0, 1]
-    how far the moving bodies' mean rotations differ (their largest
-    pairwise difference over 1 degree, capped at 1).  So a single body, or
-    bodies that turn alike, move exactly as without it (m = 0: the leaf,
-    a whole airfoil turning); s is 1 at every moving centre and the static
+    how far the rotations of the moving bodies differ: the largest
+    difference between two bodies' mean rotations, or between a centre's
+    rotation and its own body's mean (a body that bends), over 1 degree,
+    capped at 1.  So a single rigid body, or rigid bodies that turn alike,
+    move exactly as without it (m = 0: the leaf, a whole airfoil
+    turning); s is 1 at every moving centre and the static
     centres do not move in either field, so the boundary is still
     reproduced exactly; s depends on reference distances and differences
     of rotations only: origin-independent, the same in parallel, after a
