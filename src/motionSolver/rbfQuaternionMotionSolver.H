@@ -285,6 +285,7 @@ SourceFiles
 #include "WedgeFrame.H"
 #include "SlidingSurface.H"
 #include "RbfInterpolator.H"
+#include "rbfqAsciiDictionary.H"
 #include "ShapeOptimiser.H"
 
 #include <memory>
@@ -419,7 +420,7 @@ class rbfQuaternionMotionSolver
         //  centre's rotation), written with every time to
         //  <time>/uniform/rbfQuaternionState and read back on a restart;
         //  unset for methods without a state
-        autoPtr<IOdictionary> state_;
+        autoPtr<rbfqAsciiDictionary> state_;
 
         // A dictionary with only movingPatches (issue 19):
         // rbfQuaternionMotionSolverDefaults.C

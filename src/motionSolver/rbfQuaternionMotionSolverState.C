@@ -46,7 +46,7 @@ void Foam::rbfQuaternionMotionSolver::readState()
     {
         io.readOpt() = IOobject::MUST_READ;
     }
-    state_.reset(new IOdictionary(io));
+    state_.reset(new rbfqAsciiDictionary(io));
     const fileName where(runTime.timeName()/"uniform"/io.name());
 
     if (found && hasState)

@@ -14,7 +14,11 @@
 #     leaf have turned by more than 180 degrees; checkMesh at 200 is clean;
 #   - without the state file a restart from 190 (checkMotion warn) warns
 #     that it is missing, and gives other points at 200: the state is what
-#     the restart needs.
+#     the restart needs;
+#   - writeFormat binary (a run to 20, restarted from 10): the state is
+#     written in ascii, read back on the restart, and the state at 20
+#     equals the uninterrupted run's (a dictionary's lists cannot be read
+#     from a binary file: such a restart used to stop in ITstream::readRaw).
 #------------------------------------------------------------------------------
 # shellcheck disable=SC1091
 . "$(dirname "$0")/testFunctions"
@@ -181,5 +185,32 @@ print('  without the state: max |difference| / size = %.2e' % dn)
 ok &= dn > 1e-3
 sys.exit(0 if ok else 1)
 PYEOF
+
+# writeFormat binary: the state is ascii and a restart reads it
+binFull="$(rigidCase rigidRestartBinaryFull 20)" || finish
+binSplit="$(rigidCase rigidRestartBinarySplit 10)" || finish
+for d in "$binFull" "$binSplit"
+do
+    foamDictionary "$d/system/controlDict" -entry writeFormat -set binary \
+        > /dev/null 2>&1 || fail "could not set writeFormat binary in $d"
+done
+(cd "$binFull" && moveDynamicMesh > log.moveDynamicMesh 2>&1) \
+    || fail "binary: run 0 -> 20 (see $binFull/log.moveDynamicMesh)"
+(cd "$binSplit" && moveDynamicMesh > log.moveDynamicMesh 2>&1) \
+    || fail "binary: run 0 -> 10 (see $binSplit/log.moveDynamicMesh)"
+grep -q "^ *format *ascii;" "$binSplit/10/uniform/rbfQuaternionState" 2>/dev/null \
+    && grep -q "^ *format *binary;" "$binSplit/10/polyMesh/points" 2>/dev/null \
+    && pass "binary case: points binary, 10/uniform/rbfQuaternionState ascii" \
+    || fail "binary case: the state file is not ascii (or the points not binary)"
+T=20
+if restart "$binSplit" && [ -d "$binSplit/20" ] \
+&& grep -Eq "rbfQuaternion: state read from \"?10/uniform/rbfQuaternionState" "$binSplit/log.restart" \
+&& [ "$(stateBody "$binFull")" = "$(stateBody "$binSplit")" ]
+then
+    pass "binary case: restart 10 -> 20 reads the state and writes the uninterrupted run's"
+else
+    fail "binary case: restart (see $binSplit/log.restart)"
+    grep -A6 "FATAL" "$binSplit/log.restart" | head -8
+fi
 
 finish
