@@ -314,6 +314,26 @@ TEST(RigidMotionRbf, RotationReachKeepsTheBoundaryAndBecomesRbfFarAway)
     // and the two fields do differ there, so the checks above mean something
     EXPECT_GT((b - c).cwiseAbs().maxCoeff(), 0.05);
 
+    // Shifting the whole case with its motion changes nothing: the shares
+    // depend on reference distances and differences of rotations only
+    const rbfq::Vec3 shift(130, -70, 0);
+    rbfq::PointArray cs(centres), alls(all);
+    cs.rowwise() += shift.transpose();
+    alls.rowwise() += shift.transpose();
+    rbfq::PointArray dispS;
+    std::vector<rbfq::RigidMotion> motionsS;
+    centreMotions
+    (
+        cs, body,
+        turnAbout(rbfq::Vec3(-2.3, 0, 0) + shift, z, 50*deg),
+        turnAbout(rbfq::Vec3(2.4, 0.5, 0) + shift, z, -30*deg),
+        dispS, motionsS
+    );
+    rbfq::MeshMotion shifted(cs, alls, reach, body);
+    rbfq::PointArray as;
+    shifted.solve(dispS, motionsS, as, timings);
+    EXPECT_LT((as - a).cwiseAbs().maxCoeff(), 1e-9);
+
     // The share: 1 to R, smoothstep down to 0 at 3 R
     EXPECT_EQ(rbfq::RigidMotionRbfMethod::reachShare(0.5, 0.5), 1.0);
     EXPECT_DOUBLE_EQ(rbfq::RigidMotionRbfMethod::reachShare(0.7, 0.5), 1 - 0.04*(3 - 0.4));
