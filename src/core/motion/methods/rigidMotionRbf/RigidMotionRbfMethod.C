@@ -54,7 +54,8 @@ rbfq::RigidMotionRbfMethod::RigidMotionRbfMethod(const MethodContext& context)
     field_(),
     reach_(context.settings.rotationReach > 0 ? context.settings.rotationReach : 0),
     pointShare_(),
-    bodies_(context.centreBodies),
+    bodyIndex_(),
+    nMovingBodies_(0),
     mismatch_(0)
 {
     if (reach_ <= 0 || context.centreBodies.empty())
@@ -74,6 +75,20 @@ rbfq::RigidMotionRbfMethod::RigidMotionRbfMethod(const MethodContext& context)
     {
         return;
     }
+    // Each moving centre's body, numbered 0, 1, ... in order of appearance
+    std::vector<int> labels;
+    bodyIndex_.assign(context.centreBodies.size(), -1);
+    for (const int j : moving)
+    {
+        const int label = context.centreBodies[j];
+        const auto found = std::find(labels.begin(), labels.end(), label);
+        bodyIndex_[j] = static_cast<int>(found - labels.begin());
+        if (found == labels.end())
+        {
+            labels.push_back(label);
+        }
+    }
+    nMovingBodies_ = static_cast<int>(labels.size());
     PointArray at(moving.size(), 3);
     for (std::size_t k = 0; k < moving.size(); ++k)
     {
@@ -143,6 +158,45 @@ double rbfq::RigidMotionRbfMethod::reachShare(double D, double reach)
     }
     const double x = (D - reach)/(2*reach);
     return x >= 1 ? 0 : 1 - x*x*(3 - 2*x);
+}
+
+
+double rbfq::RigidMotionRbfMethod::rotationMismatch() const
+{
+    // Each moving body's mean rotation vector
+    std::vector<Vec3> mean(nMovingBodies_, Vec3::Zero());
+    std::vector<int> count(nMovingBodies_, 0);
+    for (std::size_t j = 0; j < bodyIndex_.size(); ++j)
+    {
+        if (bodyIndex_[j] >= 0)
+        {
+            mean[bodyIndex_[j]] += omegaNow_[j];
+            ++count[bodyIndex_[j]];
+        }
+    }
+    for (int b = 0; b < nMovingBodies_; ++b)
+    {
+        mean[b] /= count[b];
+    }
+
+    // Two bodies' means, and each centre against its own body's (a body
+    // that bends), over fullMismatch, capped at 1
+    double m = 0;
+    for (int a = 0; a < nMovingBodies_; ++a)
+    {
+        for (int b = a + 1; b < nMovingBodies_; ++b)
+        {
+            m = std::max(m, (mean[a] - mean[b]).norm());
+        }
+    }
+    for (std::size_t j = 0; j < bodyIndex_.size(); ++j)
+    {
+        if (bodyIndex_[j] >= 0)
+        {
+            m = std::max(m, (omegaNow_[j] - mean[bodyIndex_[j]]).norm());
+        }
+    }
+    return std::min(m/RotationTaper::fullMismatch, 1.0);
 }
 
 
@@ -245,62 +299,8 @@ void rbfq::RigidMotionRbfMethod::solve
         );
     }
 
-    // With rotationReach: how far the moving bodies' mean rotations differ
-    mismatch_ = 0;
-    if (!pointShare_.empty())
-    {
-        std::vector<int> labels;
-        std::vector<Vec3> sum;
-        std::vector<int> count;
-        for (int j = 0; j < n; ++j)
-        {
-            if (bodies_[j] < 0)
-            {
-                continue;
-            }
-            const std::size_t b = static_cast<std::size_t>
-            (
-                std::find(labels.begin(), labels.end(), bodies_[j])
-              - labels.begin()
-            );
-            if (b == labels.size())
-            {
-                labels.push_back(bodies_[j]);
-                sum.push_back(Vec3::Zero());
-                count.push_back(0);
-            }
-            sum[b] += omegaNow_[j];
-            ++count[b];
-        }
-        for (std::size_t a = 0; a < labels.size(); ++a)
-        {
-            for (std::size_t b = a + 1; b < labels.size(); ++b)
-            {
-                const double d =
-                    (sum[a]/count[a] - sum[b]/count[b]).norm()
-                   /RotationTaper::fullMismatch;
-                mismatch_ = std::max(mismatch_, std::min(d, 1.0));
-            }
-        }
-        // A body that deforms turns differently along itself: each centre
-        // against its body's mean
-        for (int j = 0; j < n; ++j)
-        {
-            if (bodies_[j] < 0)
-            {
-                continue;
-            }
-            const std::size_t b = static_cast<std::size_t>
-            (
-                std::find(labels.begin(), labels.end(), bodies_[j])
-              - labels.begin()
-            );
-            const double d =
-                (omegaNow_[j] - sum[b]/count[b]).norm()
-               /RotationTaper::fullMismatch;
-            mismatch_ = std::max(mismatch_, std::min(d, 1.0));
-        }
-    }
+    // With rotationReach: how far the moving bodies' rotations differ
+    mismatch_ = pointShare_.empty() ? 0 : rotationMismatch();
 
     // Bodies that turn alike differ by round-off only: not a mismatch (a
     // jump of at most 1e-9 of the share, and no extra columns to fit)

@@ -139,13 +139,22 @@ class RigidMotionRbfMethod
         //  the rest is the rbf method's displacement.  Empty: 1 everywhere.
         std::vector<double> pointShare_;
 
-        //- The body of every centre (the caller's labels; < 0: static)
-        std::vector<int> bodies_;
+        //- Per centre: its moving body, numbered from 0 (-1: static);
+        //  empty without rotationReach
+        std::vector<int> bodyIndex_;
+
+        //- Number of moving bodies
+        int nMovingBodies_;
 
         //- How far the moving bodies' rotations disagree at the last step,
         //  in [0, 1] (1: by a degree or more)
         double mismatch_;
 
+
+    //- How far this step's rotations differ, in [0, 1]: the largest
+    //  difference of two moving bodies' mean rotation vectors, or of a
+    //  centre's from its own body's mean, over fullMismatch, capped at 1
+    double rotationMismatch() const;
 
     //- Read rotationTaper into s (negative, its default: the caller sets
     //  it from the geometry) and rotationReach
