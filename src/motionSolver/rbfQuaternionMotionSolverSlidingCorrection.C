@@ -115,8 +115,10 @@ void Foam::rbfQuaternionMotionSolver::setUpSlidingCorrection()
         (
             rbfq::Kernel::New(settings.kernel, settings.kernelParameters)
         );
+        // (in the interpolation's own, scaled distances: distanceScaling)
+        const rbfq::PointArray sc(settings.rbf.scaled(c));
         const double diagonal =
-            (c.colwise().maxCoeff() - c.colwise().minCoeff()).norm();
+            (sc.colwise().maxCoeff() - sc.colwise().minCoeff()).norm();
         if (!rbfq::RbfInterpolator::smallSupport(*k, int(c.rows()), diagonal))
         {
             WarningInFunction
