@@ -13,7 +13,12 @@
 #     main element fixed, to the same tolerance;
 #   - the check can fail: at step 40 the two turns in the other order
 #     (flap2's hinge fixed in space) and the tutorial's own flap2 motion
-#     (about a fixed hinge) are both more than 1e-3 of the chord away.
+#     (about a fixed hinge) are both more than 1e-3 of the chord away;
+#   - down: a restart from step 20 (startFrom latestTime, the carried
+#     motion set as Allrun sets it) gives step 40's points of the
+#     uninterrupted run to 1e-14 of the domain's extent, with the bodies'
+#     rotations disagreeing, so that rigidMotionRbf's rotationReach acts
+#     (its set-up line names it).
 #------------------------------------------------------------------------------
 # shellcheck disable=SC1091
 . "$(dirname "$0")/testFunctions"
@@ -144,6 +149,56 @@ PYEOF
             "the slat their turns, main fixed (1e-12 of the chord)"
     else
         fail "$direction: point checks"
+    fi
+    [ "$direction" = down ] || continue
+
+    # A restart from step 20 to 40, with the carried motion set in the
+    # dictionary as Allrun sets it (Allrun put the tutorial's back)
+    cp "$slats/40/polyMesh/points" "$slats/../points40.uninterrupted"
+    if (
+        cd "$slats" &&
+        foamListTimes -rm -time '21:' &&
+        foamDictionary -precision 17 constant/dynamicMeshDict \
+            -entry rbfQuaternionCoeffs/movingPatches/flap2 -set \
+            "$(foamDictionary -precision 17 -entry flap2 -value \
+                constant/flap2Carried)" &&
+        foamDictionary system/controlDict -entry startFrom -set latestTime &&
+        foamDictionary system/controlDict -entry endTime -set 40
+    ) > /dev/null 2>&1 &&
+        (cd "$slats" && moveDynamicMesh > log.restart 2>&1) &&
+        [ -f "$slats/40/polyMesh/points" ]
+    then
+        pass "down: restart from step 20 to 40"
+    else
+        fail "down: restart from step 20 (see $slats/log.restart)"
+        grep -A6 "FATAL" "$slats/log.restart" | head -10
+    fi
+    cp "$slats/../dynamicMeshDict.tutorial" "$dict"
+    grep -q "^Time = 21$" "$slats/log.restart" &&
+        ! grep -q "^Time = 20$" "$slats/log.restart" &&
+        grep -q "rotation reach" "$slats/log.restart" \
+        && pass "down: the restart began at 21, with the rotation reach" \
+        || fail "down: the restart did not begin at 21 with rotationReach"
+    if PYTHONPATH="$RBFQ_TOP/tests/integration" /usr/bin/python3 - \
+        "$slats/../points40.uninterrupted" "$slats/40/polyMesh/points" \
+        "$slats/constant/polyMesh/points" <<'PYEOF'
+import sys
+from foamPoints import read_points
+a, b, x0 = (read_points(p) for p in sys.argv[1:4])
+xs = [p[0] for p in x0]
+extent = max(xs) - min(xs)
+d = max(max(abs(u - v) for u, v in zip(p, q)) for p, q in zip(a, b))
+moved = max(max(abs(u - v) for u, v in zip(p, q)) for p, q in zip(a, x0))
+print('  down: restart against the uninterrupted run at step 40: %.1e'
+      ' (%d points, largest displacement %.3f, extent %.3f)'
+      % (d, len(a), moved, extent))
+sys.exit(0 if len(a) == len(b) and d <= 1e-14*extent and moved > 0.005*extent
+         else 1)
+PYEOF
+    then
+        pass "down: the restart gives the uninterrupted run's points"
+    else
+        fail "down: the restart's points differ"
     fi
 done
 
