@@ -98,13 +98,14 @@ Description
     so a restart continues the same motion (doc/keywords.md, Data
     reduction).
 
-    Shape repair (optional, shapeRepair sub-dictionary): the cells whose
-    size-shape quality (Knupp's f_ss of their tetrahedra, from the
-    reference mesh) falls below minQuality, with layers rings around them,
-    get their points moved by an untangling and smoothing optimisation
-    (rbfq::ShapeOptimiser); a result worse in the worst tetrahedron is not
-    applied.  Patch points keep their motion; the result does not depend on
-    the decomposition (doc/keywords.md, shapeRepair; doc/design.md).
+    Shape repair (optional, shapeRepair sub-dictionary): the cells with a
+    face pyramid (checkMesh's: OpenFOAM's face and cell centres) whose
+    volume falls below minQuality of the reference's, with layers rings
+    around them, get their points moved by an optimisation that raises the
+    worst pyramid, untangling inverted ones (rbfq::ShapeOptimiser); a
+    result not better in the worst pyramid is not applied.  Patch points
+    keep their motion; the result does not depend on the decomposition
+    (doc/keywords.md, shapeRepair; doc/design.md).
 
     Near-coincident boundary points are one centre, the moving patch's.
 
@@ -177,7 +178,7 @@ Usage
     shapeRepair's entries:
     \table
         Property      | Description                         | Type | Reqd | Deflt
-        minQuality    | cells below this quality (0 to 1) are repaired | scalar | no | 0.2
+        minQuality    | cells with a face pyramid below this fraction of its reference volume (0 to 1) are repaired | scalar | no | 0.2
         layers        | rings of cells around them repaired too | label | no | 3
         maxIterations | most optimiser iterations a step    | label  | no  | 200
         maxCells      | a larger region is not repaired (a warning) | label | no | 100000
@@ -400,8 +401,8 @@ class rbfQuaternionMotionSolver
             //- Given (the sub-dictionary is there)?
             bool active = false;
 
-            //- Cells below this quality against their reference are
-            //  repaired
+            //- Cells with a face pyramid below this fraction of its
+            //  reference volume are repaired
             scalar minQuality = 0.2;
 
             //- Rings of cells around them repaired too
@@ -415,6 +416,11 @@ class rbfQuaternionMotionSolver
         };
 
         ShapeRepairSettings shapeRepair_;
+
+        //- The reference's face pyramid volumes, owner and neighbour side
+        //  (computed when the repair first needs them; 0: left out)
+        scalarField repairPyramids0Own_;
+        scalarField repairPyramids0Nei_;
 
         //- The method's state (rigidMotionRbf: the branch of every
         //  centre's rotation), written with every time to
@@ -791,9 +797,12 @@ class rbfQuaternionMotionSolver
 
         // Shape repair (rbfQuaternionMotionSolverRepair.C)
 
-            //- Per cell, the smallest size-shape ratio of its tetrahedra's
-            //  maps from the reference
-            scalarField cellShapeQualities(const pointField& newPoints) const;
+            //- Per cell, the smallest ratio of a face pyramid's volume (as
+            //  checkMesh computes it: OpenFOAM's face and cell centres) to
+            //  the reference's; GREAT for a cell without a reference
+            //  pyramid.  The moved geometry goes into the check's fields
+            //  (the check computes them again after the repair).
+            scalarField cellPyramidQualities(const pointField& newPoints);
 
             //- The cells to repair (those below minQuality and layers rings
             //  around them): false if none, or too many (a warning)

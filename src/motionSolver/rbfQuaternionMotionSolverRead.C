@@ -130,9 +130,8 @@ void Foam::rbfQuaternionMotionSolver::readShapeRepair()
         refuse
         (
             "minQuality",
-            "must lie between 0 and 1 (the size-shape ratio of a cell's"
-            " tetrahedra against the reference mesh, 1 for the reference"
-            " cell)"
+            "must lie between 0 and 1 (a face pyramid's volume against"
+            " its volume in the reference mesh, 1 for the reference cell)"
         );
     }
     if (s.layers < 0)

@@ -6,17 +6,18 @@ License
 
 Description
     The shape repair (shapeRepair { minQuality ..; }): after the
-    interpolation, the cells whose shape and size against the reference
-    mesh fall below minQuality, with layers rings of cells around them, get
-    their points moved by rbfq::ShapeOptimiser so that the cells take back
-    their reference shapes and sizes, untangling inverted ones.
+    interpolation, the cells with a face pyramid whose volume has fallen
+    below minQuality of its reference volume, with layers rings of cells
+    around them, get their points moved by rbfq::ShapeOptimiser so that
+    their worst pyramid gets as large as it can, untangling inverted ones.
 
-    Every cell is split into tetrahedra, one per face edge with the face
-    centre and the cell centre (the means of their points) as corners; a
-    cell's quality is the smallest size-shape ratio of its tetrahedra's
-    maps from the reference (rbfq::ShapeOptimiser::quality: 1 for the
-    reference cell, turned; negative when inverted).  The points that move
-    are the solver's free points
+    The pyramids are checkMesh's: a face and its cell's centre, with
+    OpenFOAM's own face and cell centres (area and volume weighted), so the
+    repair sees the failures the motion check and checkMesh see (negative
+    volumes, wrongly oriented face pyramids).  Finding the cells is one
+    pass of OpenFOAM's geometry over the mesh (the one the motion check
+    makes) and one over the faces against the reference's pyramid volumes
+    (computed once).  The points that move are the solver's free points
     whose every cell is in the repaired region: the points of moving and
     static patches keep their motion exactly, the cells outside the region
     keep their shape bit for bit.  In 2D the front and back points of a
@@ -25,11 +26,11 @@ Description
 
     Parallel: the region's cells are gathered on the master, which
     assembles the problem (rbfq::RepairProblem: the points identified by
-    their reference coordinates and ordered by them, the tetrahedra ordered
-    by their points): the problem and so the result do not depend on the
-    decomposition (a decomposition gives the serial
-    points bitwise).  The region is small (a few rings around the bad
-    cells); more than maxCells cells are not gathered (a warning).
+    their reference coordinates and ordered by them, the faces and cells
+    ordered by their points): the problem and so the result do not depend
+    on the decomposition (a decomposition gives the serial points
+    bitwise).  The region is small (a few rings around the bad cells);
+    more than maxCells cells are not gathered (a warning).
 
 \*---------------------------------------------------------------------------*/
 
@@ -37,74 +38,77 @@ Description
 #include "rbfqFoamConvert.H"
 #include "rbfqFoamMessages.H"
 #include "RepairProblem.H"
+#include "rbfqFoamCompat.H"
 #include "syncTools.H"
 #include "clockTime.H"
 #include "IPstream.H"
 #include "OPstream.H"
 
+#include <cmath>
 #include <vector>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::scalarField Foam::rbfQuaternionMotionSolver::cellShapeQualities
+Foam::scalarField Foam::rbfQuaternionMotionSolver::cellPyramidQualities
 (
     const pointField& newPoints
-) const
+)
 {
-    const pointField& ref = points0();
-    const faceList& faces = mesh().faces();
-    const cellList& cells = mesh().cells();
-    const labelListList& cellPts = mesh().cellPoints();
+    const polyMesh& m = mesh();
+    const labelList& own = m.faceOwner();
+    const labelList& nei = m.faceNeighbour();
+    vectorField& fCtrs = checkFaceCentres_;
+    vectorField& fAreas = checkFaceAreas_;
+    vectorField& cellCtrs = checkCellCentres_;
+    scalarField& cellVols = checkCellVolumes_;
 
-    scalarField q(mesh().nCells(), GREAT);
-    forAll(cells, celli)
+    // The reference's pyramids, once: those not positive (to round-off)
+    // have no reference and are left out
+    if (repairPyramids0Own_.size() != m.nFaces())
     {
-        scalar q3Cell = GREAT;
-        const labelList& cp = cellPts[celli];
-        vector cc0(Zero), cc1(Zero);
-        for (const label p : cp)
+        rbfqCompat::movedGeometry
+        (
+            m, points0(), fCtrs, fAreas, cellCtrs, cellVols
+        );
+        repairPyramids0Own_.setSize(m.nFaces());
+        repairPyramids0Nei_.setSize(m.nInternalFaces());
+        forAll(own, facei)
         {
-            cc0 += ref[p];
-            cc1 += newPoints[p];
-        }
-        cc0 /= scalar(cp.size());
-        cc1 /= scalar(cp.size());
-
-        for (const label facei : cells[celli])
-        {
-            const face& f = faces[facei];
-            vector fc0(Zero), fc1(Zero);
-            for (const label p : f)
+            const scalar a = mag(fAreas[facei]);
+            const scalar cut = 1e-12*a*std::sqrt(a);
+            const scalar vo =
+                (fAreas[facei] & (fCtrs[facei] - cellCtrs[own[facei]]))/3;
+            repairPyramids0Own_[facei] = vo > cut ? vo : 0;
+            if (facei < m.nInternalFaces())
             {
-                fc0 += ref[p];
-                fc1 += newPoints[p];
-            }
-            fc0 /= scalar(f.size());
-            fc1 /= scalar(f.size());
-
-            forAll(f, e)
-            {
-                const label a = f[e], b = f.nextLabel(e);
-                Eigen::Matrix3d E0, E1;
-                E0.col(0) = rbfqConvert::toVec3(ref[b] - ref[a]);
-                E0.col(1) = rbfqConvert::toVec3(fc0 - ref[a]);
-                E0.col(2) = rbfqConvert::toVec3(cc0 - ref[a]);
-                E1.col(0) = rbfqConvert::toVec3(newPoints[b] - newPoints[a]);
-                E1.col(1) = rbfqConvert::toVec3(fc1 - newPoints[a]);
-                E1.col(2) = rbfqConvert::toVec3(cc1 - newPoints[a]);
-                if (rbfq::ShapeOptimiser::flat(E0))
-                {
-                    continue;
-                }
-                // The cube of the quality: its root once per cell, below
-                q3Cell = min
-                (
-                    q3Cell,
-                    rbfq::ShapeOptimiser::qualityCubed(E1*E0.inverse())
-                );
+                const scalar vn =
+                    (fAreas[facei] & (cellCtrs[nei[facei]] - fCtrs[facei]))/3;
+                repairPyramids0Nei_[facei] = vn > cut ? vn : 0;
             }
         }
-        q[celli] = q3Cell < GREAT ? std::cbrt(q3Cell) : GREAT;
+    }
+
+    rbfqCompat::movedGeometry(m, newPoints, fCtrs, fAreas, cellCtrs, cellVols);
+    scalarField q(m.nCells(), GREAT);
+    forAll(own, facei)
+    {
+        const scalar vo0 = repairPyramids0Own_[facei];
+        if (vo0 > 0)
+        {
+            const scalar vo =
+                (fAreas[facei] & (fCtrs[facei] - cellCtrs[own[facei]]))/3;
+            q[own[facei]] = min(q[own[facei]], vo/vo0);
+        }
+    }
+    forAll(nei, facei)
+    {
+        const scalar vn0 = repairPyramids0Nei_[facei];
+        if (vn0 > 0)
+        {
+            const scalar vn =
+                (fAreas[facei] & (cellCtrs[nei[facei]] - fCtrs[facei]))/3;
+            q[nei[facei]] = min(q[nei[facei]], vn/vn0);
+        }
     }
     return q;
 }
@@ -229,6 +233,7 @@ void Foam::rbfQuaternionMotionSolver::packRepairRegion
     const faceList& faces = mesh().faces();
     const cellList& cells = mesh().cells();
     const labelListList& cellPts = mesh().cellPoints();
+    const labelList& own = mesh().faceOwner();
 
     // The region's points and cells (rbfq::RepairProblem's cell codes)
     labelList nodeOf(mesh().nPoints(), -1);
@@ -252,14 +257,26 @@ void Foam::rbfQuaternionMotionSolver::packRepairRegion
         {
             cellCode.append(nodeOf[p]);
         }
+        // Its faces, turned to point out of it (a face's normal points out
+        // of its owner)
         cellCode.append(cells[celli].size());
         for (const label facei : cells[celli])
         {
             const face& f = faces[facei];
             cellCode.append(f.size());
-            for (const label p : f)
+            if (own[facei] == celli)
             {
-                cellCode.append(nodeOf[p]);
+                forAll(f, k)
+                {
+                    cellCode.append(nodeOf[f[k]]);
+                }
+            }
+            else
+            {
+                forAllReverse(f, k)
+                {
+                    cellCode.append(nodeOf[f[k]]);
+                }
             }
         }
     }
@@ -335,6 +352,7 @@ Foam::pointField Foam::rbfQuaternionMotionSolver::solveRepair
 
         rbfq::ShapeOptimiser::Settings settings;
         settings.maxIterations = shapeRepair_.maxIterations;
+        settings.targetQuality = shapeRepair_.minQuality;
         outcome = problem.optimise(settings);
 
         for (label proc = 0; proc < nProcs; ++proc)
@@ -375,10 +393,17 @@ void Foam::rbfQuaternionMotionSolver::repairShapes(vectorField& disp)
     boolList regionCell;
     label nBad = 0;
     label nRegion = 0;
-    if (!markRepairRegion(cellShapeQualities(newPoints), regionCell, nBad, nRegion))
+    if
+    (
+        !markRepairRegion
+        (
+            cellPyramidQualities(newPoints), regionCell, nBad, nRegion
+        )
+    )
     {
         return;
     }
+    const scalar findTime = timer.elapsedTime();
     const boolList blocked(repairBlockedPoints(regionCell));
 
     DynamicList<label> nodePoints;
@@ -391,7 +416,9 @@ void Foam::rbfQuaternionMotionSolver::repairShapes(vectorField& disp)
 
     rbfq::ShapeOptimiser::Result outcome;
     label nMoving = 0;
+    const scalar packTime = timer.elapsedTime();
     const pointField mine(solveRepair(nodeData, cellCodes, outcome, nMoving));
+    const scalar solveTime = timer.elapsedTime() - packTime;
 
     forAll(nodePoints, n)
     {
@@ -413,8 +440,11 @@ void Foam::rbfQuaternionMotionSolver::repairShapes(vectorField& disp)
         << sig(outcome.minQualityBefore).c_str() << " -> "
         << sig(outcome.minQualityAfter).c_str()
         << (outcome.applied ? "" : " (not better: not applied)") << ", "
-        << outcome.iterations << " iterations, "
-        << sig(timer.elapsedTime()).c_str() << " s" << endl;
+        << outcome.iterations << " iterations (" << outcome.evaluations
+        << " evaluations) in " << outcome.passes << " passes, " << sig(timer.elapsedTime()).c_str()
+        << " s (finding the cells " << sig(findTime).c_str()
+        << " s, the problem solved " << sig(solveTime).c_str() << " s)"
+        << endl;
 }
 
 // ************************************************************************* //

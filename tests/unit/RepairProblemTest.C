@@ -43,7 +43,8 @@ std::vector<std::vector<int>> hexFaces(int h)
 }
 
 //- A piece of the given cells: its nodes in the order given by order
-//  (mesh points), faces stored reversed when reverse is set
+//  (mesh points), every face starting at its second point when rotate is
+//  set (the same outward face, stored from another point)
 struct Piece
 {
     std::vector<double> nodeData;
@@ -54,7 +55,7 @@ struct Piece
     (
         const std::vector<int>& cells,
         const std::vector<int>& order,
-        bool reverse,
+        bool rotate,
         const rbfq::Vec3& shift,
         const std::vector<bool>& free
     )
@@ -88,9 +89,9 @@ struct Piece
             cellCodes.push_back(6);
             for (auto f : hexFaces(c))
             {
-                if (reverse)
+                if (rotate)
                 {
-                    std::reverse(f.begin(), f.end());
+                    std::rotate(f.begin(), f.begin() + 1, f.end());
                 }
                 cellCodes.push_back(static_cast<int>(f.size()));
                 for (const int q : f)
@@ -134,8 +135,8 @@ TEST(RepairProblem, NodeRecordLayout)
 TEST(RepairProblem, SamePiecesWhateverTheSplit)
 {
     // The whole region in one piece against two pieces (one cell each,
-    // nodes in another order, faces reversed in the second): the same
-    // nodes, vertices, tetrahedra and variables
+    // nodes in another order, faces stored from another point in the
+    // second): the same nodes, faces, cells and variables
     const rbfq::Vec3 shift(0.001, -0.002, 0.0005);
     std::vector<bool> free(12, false);
     free[at(1, 0, 0)] = free[at(1, 1, 1)] = true;
@@ -159,13 +160,52 @@ TEST(RepairProblem, SamePiecesWhateverTheSplit)
     EXPECT_EQ(two.nNodes(), 12);
     EXPECT_EQ(two.referenceNodes(), one.referenceNodes());
     EXPECT_EQ(two.currentNodes(), one.currentNodes());
-    EXPECT_EQ(two.vertices(), one.vertices());
-    EXPECT_EQ(two.tets(), one.tets());
+    EXPECT_EQ(two.faces(), one.faces());
+    ASSERT_EQ(two.cells().size(), one.cells().size());
+    for (std::size_t c = 0; c < one.cells().size(); ++c)
+    {
+        ASSERT_EQ(two.cells()[c].size(), one.cells()[c].size());
+        for (std::size_t i = 0; i < one.cells()[c].size(); ++i)
+        {
+            EXPECT_EQ(two.cells()[c][i].face, one.cells()[c][i].face);
+            EXPECT_EQ(two.cells()[c][i].sign, one.cells()[c][i].sign);
+        }
+    }
     EXPECT_EQ(two.variableOfNode(), one.variableOfNode());
     EXPECT_EQ(two.nFree(), 2);
-    // 2 cells x 6 faces x 4 edges
-    EXPECT_EQ(int(one.tets().size()), 48);
-    EXPECT_TRUE(std::is_sorted(one.tets().begin(), one.tets().end()));
+
+    // 2 hexahedra: 11 faces (the middle one shared), in canonical order
+    // (the smallest node first, then its smaller neighbour), sorted; the
+    // shared face points out of one cell and into the other
+    ASSERT_EQ(int(one.faces().size()), 11);
+    EXPECT_TRUE(std::is_sorted(one.faces().begin(), one.faces().end()));
+    for (const auto& f : one.faces())
+    {
+        EXPECT_EQ(*std::min_element(f.begin(), f.end()), f[0]);
+        EXPECT_LT(f[1], f.back());
+    }
+    int shared = 0;
+    for (const auto& cf0 : one.cells()[0])
+    {
+        for (const auto& cf1 : one.cells()[1])
+        {
+            if (cf0.face == cf1.face)
+            {
+                ++shared;
+                EXPECT_EQ(cf0.sign, -cf1.sign);
+            }
+        }
+    }
+    EXPECT_EQ(shared, 1);
+
+    // Every pyramid of the reference is positive: the signs turn the faces
+    // out of their cells
+    const rbfq::ShapeOptimiser opt(one.referenceNodes(), one.faces(), one.cells());
+    EXPECT_EQ(opt.nPyramids(), 12);
+    for (const double q : opt.qualities(one.referenceNodes()))
+    {
+        EXPECT_DOUBLE_EQ(q, 1);
+    }
 
     // Each piece's nodes back in its own order
     const rbfq::PointArray pb = two.piecePositions(1);
@@ -216,6 +256,8 @@ TEST(RepairProblem, OptimiseUntanglesAndBadInputThrows)
     const Piece whole({0, 1}, range(12), false, rbfq::Vec3::Zero(), free);
     std::vector<double> nd(whole.nodeData);
     nd[rbfq::RepairProblem::nodeWidth*at(1, 0, 0) + 3] = 2.5;
+    nd[rbfq::RepairProblem::nodeWidth*at(1, 0, 0) + 4] = 0.8;
+    nd[rbfq::RepairProblem::nodeWidth*at(1, 0, 0) + 5] = 0.7;
     rbfq::RepairProblem p({nd}, {whole.cellCodes});
     const rbfq::ShapeOptimiser::Result r = p.optimise(rbfq::ShapeOptimiser::Settings());
     EXPECT_LT(r.minQualityBefore, 0);

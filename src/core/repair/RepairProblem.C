@@ -10,7 +10,6 @@ License
 #include <algorithm>
 #include <array>
 #include <map>
-#include <set>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -138,13 +137,15 @@ void rbfq::RepairProblem::assembleVariables
 }
 
 
-void rbfq::RepairProblem::assembleTets
+void rbfq::RepairProblem::assembleCells
 (
     const std::vector<std::vector<int>>& cellCodes
 )
 {
-    typedef std::vector<int> Corner;
-    std::vector<std::array<Corner, 4>> tetCorners;
+    typedef std::vector<int> NodeList;
+
+    // Every piece's cells: their sorted nodes and their faces (outward)
+    std::map<NodeList, std::vector<NodeList>> cellFaces;
     for (std::size_t piece = 0; piece < cellCodes.size(); ++piece)
     {
         const std::vector<int>& code = cellCodes[piece];
@@ -160,61 +161,92 @@ void rbfq::RepairProblem::assembleTets
         std::size_t i = 0;
         while (i < code.size())
         {
-            Corner cc;
+            NodeList cn;
             const int nCp = code[i++];
             for (int k = 0; k < nCp; ++k)
             {
-                cc.push_back(node(i++));
+                cn.push_back(node(i++));
             }
-            std::sort(cc.begin(), cc.end());
+            std::sort(cn.begin(), cn.end());
             const int nFaces = i < code.size() ? code[i++] : 0;
+            if (nFaces < 4)
+            {
+                throw Error("RepairProblem: a cell of fewer than 4 faces");
+            }
+            std::vector<NodeList> fs;
             for (int fi = 0; fi < nFaces; ++fi)
             {
                 const int nFp = i < code.size() ? code[i++] : 0;
-                Corner fp;
+                if (nFp < 3)
+                {
+                    throw Error("RepairProblem: a face of fewer than 3 points");
+                }
+                NodeList fp;
                 for (int k = 0; k < nFp; ++k)
                 {
-                    fp.push_back(node(i + k));
+                    fp.push_back(node(i++));
                 }
-                Corner fc(fp);
-                std::sort(fc.begin(), fc.end());
-                for (int k = 0; k < nFp; ++k)
-                {
-                    const int a = fp[k], b = fp[(k + 1) % nFp];
-                    tetCorners.push_back
-                    ({{
-                        {std::min(a, b)}, {std::max(a, b)}, fc, cc
-                    }});
-                }
-                i += nFp;
+                fs.push_back(fp);
+            }
+            if (!cellFaces.emplace(cn, fs).second)
+            {
+                throw Error("RepairProblem: a cell given twice");
             }
         }
     }
 
-    // The vertices: every distinct corner, in order
-    std::set<Corner> cornerSet;
-    for (const auto& t : tetCorners)
+    // A face in its canonical order: from its smallest node, towards the
+    // smaller of its two neighbours; sign -1 if that reverses it
+    const auto canonical = [](const NodeList& f, int& sign)
     {
-        cornerSet.insert(t.begin(), t.end());
-    }
-    std::map<Corner, int> cornerIndex;
-    vertices_.clear();
-    for (const Corner& c : cornerSet)
+        const std::size_t n = f.size();
+        const std::size_t m =
+            std::min_element(f.begin(), f.end()) - f.begin();
+        const bool forward = f[(m + 1) % n] < f[(m + n - 1) % n];
+        sign = forward ? 1 : -1;
+        NodeList c(n);
+        for (std::size_t k = 0; k < n; ++k)
+        {
+            c[k] = forward ? f[(m + k) % n] : f[(m + n - k) % n];
+        }
+        return c;
+    };
+
+    std::map<NodeList, int> faceIndex;
+    for (const auto& kv : cellFaces)
     {
-        cornerIndex.emplace(c, static_cast<int>(vertices_.size()));
-        vertices_.push_back(c);
+        for (const NodeList& f : kv.second)
+        {
+            int sign;
+            faceIndex.emplace(canonical(f, sign), 0);
+        }
     }
-    tets_.clear();
-    tets_.reserve(tetCorners.size());
-    for (const auto& t : tetCorners)
+    faces_.clear();
+    for (auto& kv : faceIndex)
     {
-        tets_.push_back
-        ({{
-            cornerIndex[t[0]], cornerIndex[t[1]],
-            cornerIndex[t[2]], cornerIndex[t[3]]
-        }});
+        kv.second = static_cast<int>(faces_.size());
+        faces_.push_back(kv.first);
     }
-    std::sort(tets_.begin(), tets_.end());
+    cells_.clear();
+    for (const auto& kv : cellFaces)
+    {
+        ShapeOptimiser::Cell cell;
+        for (const NodeList& f : kv.second)
+        {
+            int sign;
+            const NodeList c(canonical(f, sign));
+            cell.push_back({faceIndex[c], sign});
+        }
+        std::sort
+        (
+            cell.begin(), cell.end(),
+            [](const ShapeOptimiser::CellFace& a, const ShapeOptimiser::CellFace& b)
+            {
+                return a.face < b.face;
+            }
+        );
+        cells_.push_back(cell);
+    }
 }
 
 
@@ -236,7 +268,7 @@ rbfq::RepairProblem::RepairProblem
     }
     assembleNodes(nodeData);
     assembleVariables(nodeData);
-    assembleTets(cellCodes);
+    assembleCells(cellCodes);
 }
 
 
@@ -280,7 +312,7 @@ rbfq::ShapeOptimiser::Result rbfq::RepairProblem::optimise
     const ShapeOptimiser::Settings& s
 )
 {
-    const ShapeOptimiser optimiser(reference_, vertices_, tets_);
+    const ShapeOptimiser optimiser(reference_, faces_, cells_);
     return optimiser.optimise(current_, variableOfNode_, projection_, s);
 }
 

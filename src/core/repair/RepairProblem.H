@@ -22,19 +22,23 @@ Description
         not (a node is free only if every piece says so);
       - cell codes: per cell, the number of its distinct points and their
         node indices (into the piece's nodes), then the number of its faces
-        and per face the number of its points and their node indices.
+        and per face the number of its points and their node indices, in
+        the order that turns the face's normal (right-hand rule) out of the
+        cell (an OpenFOAM face as stored for its owner, reversed for its
+        neighbour).
 
     Assembly:
       - nodes: one per reference position, numbered in the order of the
         positions (a point several pieces hold is one node);
       - variables: one per key of the free nodes, numbered in key order;
-      - tetrahedra: one per face edge (a, b) of every cell, with the face's
-        centre and the cell's centre as corners (the means of their
-        points), corners as sorted node lists and a < b: the same whichever
-        way a piece stores the face (reversed on one side of a processor
-        boundary); the tetrahedra are sorted.  The order of a
-        tetrahedron's corners does not change its map from the reference,
-        only the rounding.
+      - faces: one per distinct set of nodes, in a canonical order (from
+        its smallest node, towards the smaller of that node's two
+        neighbours), numbered in the order of these node lists: a face two
+        pieces hold (a processor face, stored reversed on one side) is one
+        face;
+      - cells: numbered in the order of their sorted node lists, each with
+        its faces in face order and per face +1 if the canonical order
+        turns its normal out of the cell, -1 if into it.
 
 Usage
     \verbatim
@@ -76,11 +80,9 @@ private:
         //- Current positions of the nodes (after optimise(): the result)
         PointArray current_;
 
-        //- Vertices: the nodes each is the mean of
-        std::vector<std::vector<int>> vertices_;
-
-        //- Tetrahedra over the vertices
-        std::vector<ShapeOptimiser::Tet> tets_;
+        //- Faces (canonical node order) and cells
+        std::vector<ShapeOptimiser::Face> faces_;
+        std::vector<ShapeOptimiser::Cell> cells_;
 
         //- Per node its variable, -1 for a fixed node
         std::vector<int> variableOfNode_;
@@ -103,8 +105,8 @@ private:
         //- The variables of the free nodes, numbered by key
         void assembleVariables(const std::vector<std::vector<double>>& nodeData);
 
-        //- The tetrahedra of every piece's cells
-        void assembleTets(const std::vector<std::vector<int>>& cellCodes);
+        //- The faces and cells of every piece's cell codes
+        void assembleCells(const std::vector<std::vector<int>>& cellCodes);
 
 
 public:
@@ -145,14 +147,17 @@ public:
         //- Current positions of the nodes
         const PointArray& currentNodes() const { return current_; }
 
-        //- Vertices: the nodes each is the mean of
-        const std::vector<std::vector<int>>& vertices() const
+        //- Faces, each in its canonical node order
+        const std::vector<ShapeOptimiser::Face>& faces() const
         {
-            return vertices_;
+            return faces_;
         }
 
-        //- Tetrahedra over the vertices, sorted
-        const std::vector<ShapeOptimiser::Tet>& tets() const { return tets_; }
+        //- Cells: their faces and orientations
+        const std::vector<ShapeOptimiser::Cell>& cells() const
+        {
+            return cells_;
+        }
 
         //- Per node its variable, -1 for a fixed node
         const std::vector<int>& variableOfNode() const

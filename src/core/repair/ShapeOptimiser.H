@@ -8,59 +8,61 @@ Class
     rbfq::ShapeOptimiser
 
 Description
-    Moves free nodes of a piece of mesh so that its tetrahedra take back the
-    shape and size they had in the reference mesh, untangling inverted ones
-    on the way: the repair that follows the interpolation where it left
-    cells badly shaped (rbfQuaternionMotionSolver's shapeRepair).
+    Moves free nodes of a piece of polyhedral mesh so that its worst face
+    pyramid, as checkMesh sees it, gets as large as it can against the
+    reference mesh: the repair that follows the interpolation where it left
+    cells close to (or past) invalid (rbfQuaternionMotionSolver's
+    shapeRepair).
 
-    The piece is given as tetrahedra whose corners are vertices, each vertex
-    the mean of a list of nodes (a mesh point, a face centre, a cell
-    centre), so that any polyhedral cell can be decomposed (a tetrahedron
-    per face edge, with the face and the cell centre) without new unknowns.
+    The elements are the face pyramids of OpenFOAM's mesh checks: a face and
+    the centre of one of its cells, volume V = (1/3) N . (C - c) with N the
+    face's area vector pointing out of the cell, C its centre and c the
+    cell's centre, all three computed as OpenFOAM computes them (the face's
+    area-weighted centre over triangles about the mean of its points; the
+    cell's volume-weighted centre over pyramids about the mean of its face
+    centres; primitiveMesh's makeFaceCentresAndAreas and
+    makeCellCentresAndVols).  checkMesh's "incorrectly oriented face
+    pyramids" are those with V <= 0, and a cell's volume is the sum of its
+    pyramids, so a piece whose pyramids are all positive passes both its
+    volume and its pyramid checks.  The quality of a pyramid is
+    q = V/V0, its volume against the reference's (1 for the reference,
+    moved rigidly; 0 flat; negative inverted); a cell's is the smallest of
+    its pyramids'.  Pyramids whose reference volume is not positive (below
+    1e-12 of |N0|^(3/2)) have no reference and are left out.
 
-    For a tetrahedron with edge matrix E (columns: the three edges from its
-    first corner) and E0 in the reference, S = E E0^-1 is the map from the
-    reference shape to the current one, sigma = det S its volume ratio.
-    Each tetrahedron contributes
+    The objective raises the worst pyramid, not a sum that could trade it
+    for the rest: a smooth maximum of -log h(q) over the pyramids,
 
-        eta = |S|_F^2 / (3 h^(2/3))  *  (sigma + 1/h) / 2,
-        h = h(sigma) = (sigma + sqrt(sigma^2 + 4 delta^2)) / 2:
+        F = (1/p) log sum_k exp(-p log h(q_k)),
+        h(q) = (q + sqrt(q^2 + 4 delta^2))/2,
 
-    the inverse mean ratio of S (its shape against the reference's) times
-    a size term, both with the regularised volume h of Escobar et al.
-    (simultaneous untangling and smoothing, 2003).  eta is 1 (to delta)
-    exactly when S is a rotation, the tetrahedron's reference shape and
-    size, and grows as it departs from either; h stays positive for
-    inverted tetrahedra (sigma <= 0), so the sum is smooth and finite
-    across the fold, and its minimum (1/h large there) pulls them back.
-    delta is small (1e-3 of the reference volume ratio) unless tetrahedra
-    are inverted, when it grows with the worst sigma.
+    (p = power, 32 by default: F is within log(n)/p of -log of the smallest
+    h).  h is Escobar et al.'s regularisation (simultaneous untangling and
+    smoothing, 2003): positive and smooth across q = 0, so inverted
+    pyramids are pulled back by the same objective; delta is 1e-3 unless
+    pyramids are inverted, when it grows with the worst q.  In the
+    objective the face and cell centres are linear in the nodes, with the
+    weights OpenFOAM's formulas have at the start of a pass (frozen: the
+    area-weighted centre's weights change little over a repair); N is exact
+    (the polygon's vector area).  The qualities that decide are exact.
 
-    The sum of eta^2 (the square weighs the worst tetrahedra more than a
-    plain sum) is minimised over the free nodes by limited-memory BFGS
-    with a backtracking (Armijo) line search, in passes that share one
-    budget of iterations: a pass that began with inverted tetrahedra (its
-    large delta, and their large gradient it converged against, end it
-    once they are untangled) or that stalled (a line search without
-    decrease) is followed by another, with delta from its result and a
-    fresh memory.  A result whose smallest quality is below the start's is
-    not kept: the repair never leaves the worst tetrahedron worse than it
-    found it.  A node's position is its start plus
-    P z, with z the unknown of its variable and P the variable's projection
-    (identity, a plane, a line): nodes that share a variable move together
-    (the front and back points of a 2D column), a node on a symmetry plane
-    slides in it.  Fixed nodes (variable -1) do not move.  Every loop runs
-    in the order of the given lists, so equal input gives bitwise equal
-    output.
+    Passes: each moves only the variables of the cells whose worst pyramid
+    is within a factor (activeBand) of the piece's worst h, evaluates only
+    the cells those variables touch, and minimises F over them by
+    limited-memory BFGS with a backtracking (Armijo) line search; the
+    weights are then computed again at the result and the next pass picks
+    its cells again, until the worst quality reaches targetQuality, a pass
+    gains nothing, or the iterations (all passes together) run out.  The
+    result is the iterate with the best exact worst quality; if that is not
+    better than the start's, nothing is applied: the repair never leaves
+    the worst pyramid worse than it found it.
 
-    The quality reported is the size-shape ratio q = 3 sign(sigma)
-    |sigma|^(2/3) / |S|_F^2 times min(sigma, 1/sigma) (for sigma > 0): the
-    mean ratio (the shape against the reference's, whatever the size)
-    times the relative size, as Knupp's f_ss combines them; 1 for the
-    reference shape and size (rotated), 0 for a flat tetrahedron, negative
-    for an inverted one.  Tetrahedra that are flat in
-    the reference (|det E0| below 1e-12 of the cube of their longest edge)
-    have no reference shape and are left out.
+    A node's position is its start plus P z, with z the unknown of its
+    variable and P the variable's projection (identity, a plane, a line):
+    nodes that share a variable move together (the front and back points of
+    a 2D column), a node on a symmetry plane slides in it.  Fixed nodes
+    (variable -1) do not move.  Every loop runs in the order of the given
+    lists, so equal input gives bitwise equal output.
 
 SourceFiles
     ShapeOptimiser.C
@@ -74,7 +76,6 @@ SourceFiles
 
 #include <Eigen/Core>
 
-#include <array>
 #include <vector>
 
 namespace rbfq
@@ -84,18 +85,45 @@ class ShapeOptimiser
 {
 public:
 
-    //- A tetrahedron: four vertex indices
-    typedef std::array<int, 4> Tet;
+    //- A face: its nodes in order
+    typedef std::vector<int> Face;
+
+    //- A cell's face: the face and +1 if the face's normal (right-hand
+    //  rule over its nodes) points out of the cell, -1 if into it
+    struct CellFace
+    {
+        int face;
+        int sign;
+    };
+
+    //- A cell: its faces
+    typedef std::vector<CellFace> Cell;
 
     struct Settings
     {
         //- Most L-BFGS iterations, all passes together
         int maxIterations = 200;
 
-        //- Stop when the largest gradient component has fallen by this
-        //  factor (or, times the typical edge length, below 1e-10: the
-        //  reference shape to round-off)
-        double gradientTolerance = 1e-6;
+        //- Stop once the worst quality reaches this
+        double targetQuality = 1;
+
+        //- p of the smooth maximum
+        double power = 8;
+
+        //- A pass moves the cells whose worst h is at most this factor
+        //  times the piece's worst
+        double activeBand = 1.5;
+
+        //- Most iterations of a pass
+        int passIterations = 25;
+
+        //- A pass moves the cells below this quality too (by default the
+        //  inverted ones: all of them need to move to be untangled)
+        double activeQuality = 0;
+
+        //- A pass stops when the largest gradient component has fallen by
+        //  this factor
+        double gradientTolerance = 1e-4;
 
         //- Pairs of steps kept by L-BFGS
         int memory = 7;
@@ -103,89 +131,201 @@ public:
 
     struct Result
     {
-        //- Iterations of all passes
+        //- Iterations, objective evaluations and passes
         int iterations = 0;
+        int evaluations = 0;
+        int passes = 0;
 
-        //- The smallest tetrahedron quality before and after the
-        //  minimisation
+        //- The smallest pyramid quality before and after
         double minQualityBefore = 0;
         double minQualityAfter = 0;
 
-        //- Was the result kept?  Not when its smallest quality is below
-        //  the start's (the nodes are then left as they were)
+        //- Was the result kept?  Only when its smallest quality is above
+        //  the start's (the nodes are otherwise left as they were)
         bool applied = false;
+    };
+
+    //- The exact geometry of the piece at some node positions
+    struct Geometry
+    {
+        PointArray faceCentres;
+        PointArray faceAreas;
+        PointArray cellCentres;
+
+        //- Per pyramid (cell by cell, face by face), its volume
+        std::vector<double> pyramidVolumes;
     };
 
 
 private:
 
-    //- Vertices: the nodes each is the mean of
-    std::vector<std::vector<int>> vertices_;
+    //- A pyramid: cell, its face's place in the cell, reference volume
+    struct Pyramid
+    {
+        int cell;
+        int cellFace;
+        double volume0;
+    };
 
-    //- The tetrahedra kept (not flat in the reference)
-    std::vector<Tet> tets_;
+    //- Frozen weights of the centres: per face, per node of the face; per
+    //  cell, its nodes and their weights
+    struct Weights
+    {
+        std::vector<std::vector<double>> face;
+        std::vector<std::vector<int>> cellNodes;
+        std::vector<std::vector<double>> cell;
+    };
 
-    //- Per tetrahedron, E0^-1 of the reference
-    std::vector<Eigen::Matrix3d> referenceInverse_;
+    //- Scratch space of objectiveWith (kept over a pass's evaluations)
+    struct Workspace
+    {
+        std::vector<Vec3> fc, N, gFc, gN, cc, gCc;
+        std::vector<double> ell, dEll;
+    };
 
-    //- Typical edge length of the reference tetrahedra
-    double length_ = 1;
+    //- The faces and cells
+    std::vector<Face> faces_;
+    std::vector<Cell> cells_;
+
+    //- Per cell, the index of its first pyramid (pyramid of cell c's face
+    //  i: firstPyramid_[c] + i)
+    std::vector<int> firstPyramid_;
+
+    //- Per pyramid slot, its reference volume (0: left out)
+    std::vector<double> volume0_;
+
+    //- Per cell its nodes, per node its cells (sorted)
+    std::vector<std::vector<int>> cellNodes_;
+    std::vector<std::vector<int>> nodeCells_;
+
+    //- Number of pyramids kept
+    int nKept_ = 0;
 
 
-    //- Vertex positions from node positions
-    PointArray vertexPositions(const PointArray& nodes) const;
+    //- Call f(ci, cellFace, V0) for every kept pyramid of the listed cells
+    //  (ci: the cell's place in the list), cell by cell, face by face
+    template<class Function>
+    void forKeptPyramids
+    (
+        const std::vector<int>& cells,
+        const Function& f
+    ) const
+    {
+        for (std::size_t ci = 0; ci < cells.size(); ++ci)
+        {
+            const int c = cells[ci];
+            for (std::size_t i = 0; i < cells_[c].size(); ++i)
+            {
+                const double v0 = volume0_[firstPyramid_[c] + i];
+                if (v0 > 0)
+                {
+                    f(ci, cells_[c][i], v0);
+                }
+            }
+        }
+    }
 
-    //- The map from the reference shape of tetrahedron t
-    Eigen::Matrix3d shapeMap(const PointArray& verts, const int t) const;
+    //- The frozen centre weights at these node positions, of the listed
+    //  faces and cells (the faces those cells have)
+    void weights
+    (
+        const PointArray& nodes,
+        const std::vector<int>& cells,
+        const std::vector<int>& faces,
+        Weights& w
+    ) const;
 
-    //- One L-BFGS pass of at most maxIterations; returns the iterations,
-    //  converged: stopped by the gradient tolerance
+    //- The faces of the listed cells, sorted
+    std::vector<int> facesOf(const std::vector<int>& cells) const;
+
+    //- The exact geometry of the listed cells (all if none) and their
+    //  faces; g's other entries are left as they were (zero if new)
+    void geometryOf
+    (
+        const PointArray& nodes,
+        const std::vector<int>* cells,
+        Geometry& g
+    ) const;
+
+    //- The worst quality of each listed cell (all if none; GREAT if it has
+    //  no pyramid kept) into q (the other cells' entries are kept)
+    void cellQualities
+    (
+        const PointArray& nodes,
+        const std::vector<int>* cells,
+        std::vector<double>& q
+    ) const;
+
+    //- One L-BFGS pass over the given variables and cells of at most
+    //  maxIterations; returns the iterations
     int minimise
     (
         PointArray& nodes,
         const std::vector<int>& variableOfNode,
         const std::vector<Eigen::Matrix3d>& projection,
+        const std::vector<int>& activeVariables,
+        const std::vector<int>& movingNodes,
+        const std::vector<int>& cells,
+        const std::vector<int>& faces,
+        const Weights& w,
         const double delta,
         const Settings& settings,
         const int maxIterations,
-        bool& converged
+        const double fStop,
+        const double stepLength,
+        int& evaluations
+    ) const;
+
+    //- The mean shortest edge of the listed faces (all if none listed)
+    double typicalEdge
+    (
+        const PointArray& nodes,
+        const std::vector<int>& faces
     ) const;
 
 
 public:
 
-    //- From the reference node positions, the vertices (each the mean of
-    //  the listed nodes) and the tetrahedra over the vertices
+    //- From the reference node positions, the faces and the cells.  Throws
+    //  Error on an index out of range or a face of fewer than 3 nodes
     ShapeOptimiser
     (
         const PointArray& referenceNodes,
-        const std::vector<std::vector<int>>& vertices,
-        const std::vector<Tet>& tets
+        const std::vector<Face>& faces,
+        const std::vector<Cell>& cells
     );
 
-    //- The tetrahedra kept (those not flat in the reference)
-    int nTets() const { return static_cast<int>(tets_.size()); }
+    //- The pyramids kept (those with a positive reference volume)
+    int nPyramids() const { return nKept_; }
 
-    //- Is a reference tetrahedron (edge matrix E0) flat: |det E0| below
-    //  1e-12 of the cube of its longest edge?
-    static bool flat(const Eigen::Matrix3d& E0);
+    //- A face's centre and area vector, as OpenFOAM computes them
+    static void faceGeometry
+    (
+        const PointArray& nodes,
+        const Face& f,
+        Vec3& centre,
+        Vec3& area
+    );
 
-    //- Size-shape ratio of a shape map S (see Description)
-    static double quality(const Eigen::Matrix3d& S);
+    //- The geometry at these node positions, as OpenFOAM computes it
+    Geometry geometry(const PointArray& nodes) const;
 
-    //- Its cube, without the cube root (the same order, for a pass over a
-    //  whole mesh)
-    static double qualityCubed(const Eigen::Matrix3d& S);
+    //- The qualities of the pyramids kept (V/V0), cell by cell
+    std::vector<double> qualities(const PointArray& nodes) const;
 
-    //- The smallest quality of the tetrahedra at these node positions
+    //- The smallest quality at these node positions
     double minQuality(const PointArray& nodes) const;
 
-    //- Sum of eta^2 over the tetrahedra at these node positions; with grad,
-    //  its gradient with respect to every node
+    //- The objective F over the pyramids of the given cells, with the
+    //  centre weights OpenFOAM's formulas have at weightsAt; with grad, its
+    //  gradient with respect to every node
     double objective
     (
         const PointArray& nodes,
+        const PointArray& weightsAt,
+        const std::vector<int>& cells,
         const double delta,
+        const double power,
         PointArray* grad
     ) const;
 
@@ -198,6 +338,22 @@ public:
         const std::vector<int>& variableOfNode,
         const std::vector<Eigen::Matrix3d>& projection,
         const Settings& settings
+    ) const;
+
+
+private:
+
+    //- objective() with given weights, over the given cells and their faces
+    double objectiveWith
+    (
+        const PointArray& nodes,
+        const std::vector<int>& cells,
+        const std::vector<int>& faces,
+        const Weights& w,
+        const double delta,
+        const double power,
+        PointArray* grad,
+        Workspace& ws
     ) const;
 };
 
