@@ -446,10 +446,13 @@ TEST(ShapeOptimiser, BadInputThrowsAndFlatReferencePyramidsAreLeftOut)
     variable[0] = 1;
     EXPECT_THROW(opt.optimise(x, variable, {}, {}), rbfq::Error);
 
-    // A reference cell flattened onto z = 0: no pyramid has a reference
+    // A reference cell squashed to 1e-14 of its height: the pyramids of
+    // its top and bottom, of positive volume but below 1e-12 of their
+    // faces' |N|^(3/2), have no reference; its four sides (as squashed as
+    // their pyramids) keep theirs
     PointArray flat(b.points);
-    flat.col(2).setZero();
-    const ShapeOptimiser none(flat, b.faces, b.cells);
-    EXPECT_EQ(none.nPyramids(), 0);
-    EXPECT_TRUE(none.qualities(flat).empty());
+    flat.col(2) *= 1e-14;
+    const ShapeOptimiser squashed(flat, b.faces, b.cells);
+    EXPECT_EQ(squashed.nPyramids(), 4);
+    EXPECT_EQ(squashed.qualities(flat).size(), 4u);
 }
