@@ -63,29 +63,8 @@ unrepaired="$(variant unrepaired warn no)" || { fail "unrepaired set-up"; finish
 parallel="$(variant repairParallel stop yes)" || { fail "repairParallel set-up"; finish; }
 restart="$(variant repairRestart stop yes)" || { fail "repairRestart set-up"; finish; }
 
-(cd "$none" && moveDynamicMesh > log.moveDynamicMesh 2>&1)
-if grep -q "at time 47 the motion gives an invalid mesh" "$none/log.moveDynamicMesh" \
-    && [ ! -d "$none/$T" ]
-then
-    pass "without shapeRepair: stopped at step 47 (invalid mesh)"
-else
-    fail "without shapeRepair: not stopped at step 47 (see $none)"
-fi
-
-t0=$SECONDS
-if (cd "$repaired" && moveDynamicMesh > log.moveDynamicMesh 2>&1 &&
-    checkMesh -time "$T" > log.checkMesh 2>&1)
-then
-    pass "with shapeRepair: step $T reached ($((SECONDS - t0)) s)"
-else
-    fail "with shapeRepair: run or checkMesh failed (see $repaired)"
-fi
-grep -q "^Mesh OK\." "$repaired/log.checkMesh" \
-    && pass "with shapeRepair: checkMesh at $T: Mesh OK." \
-    || fail "with shapeRepair: checkMesh at $T not OK"
-grep "shape repair at time $T: .* points free" "$repaired/log.moveDynamicMesh" | grep -vq "not applied" \
-    && pass "log: $(grep -o "shape repair at time $T: [^,]*, region [^,]*" "$repaired/log.moveDynamicMesh")" \
-    || fail "log: no shape repair reported at $T"
+stopsWithoutRepair "$none" 47 "$T" step
+reachesWithRepair "$repaired" "$T" step "$T"
 
 (cd "$unrepaired" && moveDynamicMesh > log.moveDynamicMesh 2>&1)
 
@@ -104,13 +83,7 @@ then
 else
     fail "with shapeRepair: the restart (see $restart)"
 fi
-if moveParallel "$parallel" log.moveDynamicMesh &&
-    (cd "$parallel" && reconstructPar -time "$T" > log.reconstructPar 2>&1)
-then
-    pass "with shapeRepair on 2 processors: step $T reached"
-else
-    fail "with shapeRepair on 2 processors (see $parallel)"
-fi
+parallelWithRepair "$parallel" "$T" step
 
 PYTHONPATH="$RBFQ_TOP/tests/integration" /usr/bin/python3 - \
     "$repaired" "$unrepaired" "$parallel" "$T" "$restart" <<'PYEOF' \
