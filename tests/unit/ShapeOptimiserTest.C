@@ -279,8 +279,8 @@ TEST(ShapeOptimiser, RaisesTheWorstPyramidToTheMaxMinPoint)
     // One free point (the middle of 2 x 2 x 2 cells), the others displaced
     // at random and the free one pushed towards a corner: the optimiser
     // must raise the worst pyramid and come close to the best worst
-    // pyramid a search over the free point's positions finds (a sum of
-    // the pyramids' terms would settle elsewhere, trading the worst one)
+    // pyramid a search over the free point's positions finds (the
+    // max-min point, which the smooth maximum approaches as p grows)
     const FreeBlock fb(3);
     const Block& b = fb.b;
     const ShapeOptimiser& opt = fb.opt;
@@ -322,8 +322,10 @@ TEST(ShapeOptimiser, RaisesTheWorstPyramidToTheMaxMinPoint)
     }
 
     // The default smooth maximum (p = 8) within 3 % of the best, a sharper
-    // one (p = 32) within 1 %
-    for (const double p : {8.0, 32.0})
+    // one (p = 32) within 1 %; a plain sum of barriers (p = 1: F = log of
+    // the sum of 1/h) settles further from it, and each larger p nearer
+    std::vector<double> reached;
+    for (const double p : {1.0, 8.0, 32.0})
     {
         PointArray z(x);
         ShapeOptimiser::Settings s;
@@ -333,9 +335,13 @@ TEST(ShapeOptimiser, RaisesTheWorstPyramidToTheMaxMinPoint)
         EXPECT_TRUE(r.applied);
         EXPECT_GT(r.minQualityAfter, before + 0.2);
         EXPECT_NEAR(r.minQualityAfter, opt.minQuality(z), 1e-15);
-        EXPECT_GT(r.minQualityAfter, (p < 10 ? 0.97 : 0.99)*bestQ) << "p " << p;
         EXPECT_LT(r.minQualityAfter, bestQ + 1e-3);
+        reached.push_back(r.minQualityAfter);
     }
+    EXPECT_GT(reached[1], 0.97*bestQ);
+    EXPECT_GT(reached[2], 0.99*bestQ);
+    EXPECT_GT(reached[1], reached[0]);
+    EXPECT_GT(reached[2], reached[1]);
 }
 
 
