@@ -185,7 +185,8 @@ bool Foam::rbfQuaternionMotionSolver::markRepairRegion
         WarningInFunction
             << "rbfQuaternion: at time " << mesh().time().timeName() << " "
             << nBad << " cells are below shapeRepair's minQuality "
-            << shapeRepair_.minQuality << " (worst " << sig(worst).c_str()
+            << sig(shapeRepair_.minQuality).c_str() << " (worst "
+            << sig(worst).c_str()
             << "); their region of " << nRegion << " cells exceeds maxCells "
             << shapeRepair_.maxCells << ": not repaired." << endl;
         return false;
@@ -435,14 +436,15 @@ void Foam::rbfQuaternionMotionSolver::repairShapes(vectorField& disp)
 
     Info<< "rbfQuaternion: shape repair at time " << mesh().time().timeName()
         << ": " << nBad << " cells below minQuality "
-        << shapeRepair_.minQuality << ", region " << nRegion << " cells, "
-        << nMoving << " points free, worst quality "
+        << sig(shapeRepair_.minQuality).c_str() << ", region " << nRegion
+        << " cells, " << nMoving << " points free, worst quality "
         << sig(outcome.minQualityBefore).c_str() << " -> "
         << sig(outcome.minQualityAfter).c_str()
         << (outcome.applied ? "" : " (not better: not applied)") << ", "
         << outcome.iterations << " iterations (" << outcome.evaluations
-        << " evaluations) in " << outcome.passes << " passes, " << sig(timer.elapsedTime()).c_str()
-        << " s (finding the cells " << sig(findTime).c_str()
+        << " evaluations) in " << outcome.passes << " passes, "
+        << sig(timer.elapsedTime()).c_str() << " s (finding the cells "
+        << sig(findTime).c_str()
         << " s, the problem solved " << sig(solveTime).c_str() << " s)"
         << endl;
 }
