@@ -28,7 +28,8 @@ Description
         motion rules near walls, so that boundary-layer cells keep their
         shape, and the RBF far from them; the blend falls to the RBF where
         the closest boundary point switches to another body (hybridBlend
-        gapAware), or is the thesis's w(d) (hybridBlend thesis);
+        gapAware), or is the thesis's w(d) (hybridBlend thesis); on a body
+        that bends it ends at rotationReach;
       - rigidMotionRbf: the boundary points' rigid motions themselves, as
         twists (rotation vector and moment), are interpolated and applied at
         every point: large rotations (past 180 degrees and full turns),
@@ -170,7 +171,7 @@ Usage
         correctionRadius | reach of the wall correction    | scalar | no  | a quarter of the moving patches' extent
         correctionNeighbours | boundary points per correction stencil | label | no | 8
         rotationTaper | rigidMotionRbf: reach of the rotations' taper near another body that turns differently (0: none) | scalar | no | a quarter of the moving patches' extent
-        rotationReach | rigidMotionRbf: where bodies turn differently, beyond this distance from the moving patches the rotations fade (to 3 times it) into the rbf method's displacements (0: nowhere) | scalar | no | a twentieth of the moving patches' extent
+        rotationReach | rigidMotionRbf: where bodies turn differently, beyond this distance from the moving patches the rotations fade (to 3 times it) into the rbf method's displacements; hybrid: where a body bends, its blend ends there (0: nowhere) | scalar | no | a twentieth of the moving patches' extent
         checkMotion   | a step that gives an invalid mesh: warn, stop (FatalError, mesh not moved) or none | word | no | warn
         shapeRepair   | repair the cells the interpolation left badly shaped (below) | dict | no | none
     \endtable

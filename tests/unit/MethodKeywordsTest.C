@@ -110,7 +110,7 @@ TEST(MethodKeywords, EachMethodDeclaresItsOwn)
     }
     EXPECT_TRUE(std::is_sorted(all.begin(), all.end()));
     EXPECT_TRUE(rbfq::MotionMethod::keywordsOf("rbf").names.empty());
-    EXPECT_TRUE(rbfq::MotionMethod::keywordsOf("hybrid").names.size() == 3);
+    EXPECT_TRUE(rbfq::MotionMethod::keywordsOf("hybrid").names.size() == 4);
     EXPECT_TRUE(rbfq::MotionMethod::keywordsOf("rigidMotionRbf").polynomialByDefault);
     EXPECT_FALSE(rbfq::MotionMethod::keywordsOf("hybrid").polynomialByDefault);
     EXPECT_TRUE(rbfq::MotionMethod::keywordsOf("noSuchMethod").names.empty());
@@ -154,6 +154,23 @@ TEST(MethodKeywords, HybridReadsAndChecksItsKeywords)
     k.entries["hybridBlend"] = "thesis";
     k.entries["weight"] = "gauss";
     EXPECT_THROW(rbfq::MotionMethod::readKeywords(k, s), rbfq::InputError);
+    k.entries["weight"] = "Gaussian";
+
+    // rotationReach: -1 when not given (set from the geometry), >= 0
+    EXPECT_EQ(s.rotationReach, -1);
+    k.entries["rotationReach"] = "0.25";
+    rbfq::MotionMethod::readKeywords(k, s);
+    EXPECT_EQ(s.rotationReach, 0.25);
+    k.entries["rotationReach"] = "-0.25";
+    try
+    {
+        rbfq::MotionMethod::readKeywords(k, s);
+        FAIL() << "no error for a negative rotationReach";
+    }
+    catch (const rbfq::InputError& e)
+    {
+        EXPECT_EQ(e.keyword(), "rotationReach");
+    }
 }
 
 

@@ -129,7 +129,8 @@ void rbfq::HybridBlend::apply
 (
     const std::vector<RigidMotion>& boundaryMotions,
     const PointArray& rbfDisplacement,
-    PointArray& displacement
+    PointArray& displacement,
+    const std::vector<double>& factor
 ) const
 {
     if (!hasWeight())
@@ -156,13 +157,20 @@ void rbfq::HybridBlend::apply
             << " points";
         throw InputError("rbfDisplacement", msg.str());
     }
+    if (!factor.empty() && static_cast<int>(factor.size()) != size())
+    {
+        std::ostringstream msg;
+        msg << "HybridBlend::apply: " << factor.size()
+            << " weight factors given for " << size() << " points";
+        throw InputError("factor", msg.str());
+    }
 
     displacement.resize(points_.rows(), 3);
     for (int i = 0; i < size(); ++i)
     {
         const Vec3 x0 = points_.row(i).transpose();
         const Vec3 dq = boundaryMotions[closest_[i]].displacement(x0);
-        const double w = weight_[i];
+        const double w = factor.empty() ? weight_[i] : weight_[i]*factor[i];
         displacement.row(i) =
             (w*dq + (1 - w)*rbfDisplacement.row(i).transpose()).transpose();
     }

@@ -174,13 +174,16 @@ public:
         void setWeight(const Weight& w);
 
         //- The blended displacement of every point: boundaryMotions has
-        //  one motion per boundary point, rbfDisplacement one row per point.
-        //  Before setWeight, or with wrong sizes, throws InputError.
+        //  one motion per boundary point, rbfDisplacement one row per point;
+        //  factor, when not empty, one value per point that multiplies its
+        //  weight (the hybrid's narrowing on a body that bends).  Before
+        //  setWeight, or with wrong sizes, throws InputError.
         void apply
         (
             const std::vector<RigidMotion>& boundaryMotions,
             const PointArray& rbfDisplacement,
-            PointArray& displacement
+            PointArray& displacement,
+            const std::vector<double>& factor = std::vector<double>()
         ) const;
 };
 

@@ -126,8 +126,9 @@ struct MotionSettings
 
     //- rigidMotionRbf: where bodies turn differently, the rotations fade
     //  into the rbf method's displacements between this distance from the
-    //  moving patches and three times it (0: nowhere; negative, the
-    //  default: the caller sets it from the geometry)
+    //  moving patches and three times it; hybrid: where a body bends, its
+    //  blend with the closest point's rigid motion ends there (0: nowhere;
+    //  negative, the default: the caller sets it from the geometry)
     double rotationReach;
 
     //- Defaults: hybrid, WendlandC2, Gaussian weight, gapAware, no taper
@@ -300,6 +301,19 @@ public:
         const KeywordSource& source,
         MotionSettings& settings
     );
+
+    //- Read rotationReach into settings (negative when not given: the
+    //  caller's default from the geometry); methods hybrid and
+    //  rigidMotionRbf
+    static void readRotationReach
+    (
+        const KeywordSource& source,
+        MotionSettings& settings
+    );
+
+    //- rotationReach's share at distance D from the moving centres: 1 up
+    //  to reach, smoothly (C1) down to 0 at 3 reach (reach <= 0: 1)
+    static double reachShare(double D, double reach);
 
 
     //- Destructor

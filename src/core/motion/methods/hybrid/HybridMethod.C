@@ -6,9 +6,12 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "HybridMethod.H"
+#include "RotationTaper.H"
 #include "stopWatch.H"
 
 #include <algorithm>
+#include <cmath>
+#include <sstream>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -58,6 +61,7 @@ void rbfq::HybridMethod::readKeywords
       ? source.getScalar("weightShapeParameter", 1)
       : -1;
     s.hybridBlend = source.getWord("hybridBlend", "gapAware");
+    readRotationReach(source, s);
     MotionSettings checkable(s);
     if (!source.found("weightShapeParameter"))
     {
@@ -79,8 +83,47 @@ rbfq::HybridMethod::HybridMethod(const MethodContext& context)
       : new HybridBlend(context.centres, points_, context.centreBodies)
     ),
     weight_(),
-    rbfDisplacement_(points_.rows(), 3)
-{}
+    rbfDisplacement_(points_.rows(), 3),
+    reach_(context.settings.rotationReach > 0 ? context.settings.rotationReach : 0),
+    reachShare_(),
+    bodyIndex_(),
+    bodyFirst_(),
+    bend_(0),
+    factor_()
+{
+    if (reach_ <= 0 || context.centreBodies.empty())
+    {
+        return;
+    }
+    // Each moving centre's body, numbered 0, 1, ... in order of appearance
+    std::vector<int> labels;
+    bodyIndex_.assign(context.centreBodies.size(), -1);
+    for (std::size_t j = 0; j < context.centreBodies.size(); ++j)
+    {
+        const int label = context.centreBodies[j];
+        if (label < 0)
+        {
+            continue;
+        }
+        const auto found = std::find(labels.begin(), labels.end(), label);
+        bodyIndex_[j] = static_cast<int>(found - labels.begin());
+        if (found == labels.end())
+        {
+            labels.push_back(label);
+            bodyFirst_.push_back(static_cast<int>(j));
+        }
+    }
+    if (labels.empty())
+    {
+        bodyIndex_.clear();
+        return;
+    }
+    reachShare_.resize(points_.rows());
+    for (int i = 0; i < blend_->size(); ++i)
+    {
+        reachShare_[i] = reachShare(blend_->distance(i), reach_);
+    }
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -88,7 +131,7 @@ rbfq::HybridMethod::HybridMethod(const MethodContext& context)
 rbfq::MethodKeywords rbfq::HybridMethod::keywords()
 {
     MethodKeywords k;
-    k.names = {"weight", "weightShapeParameter", "hybridBlend"};
+    k.names = {"weight", "weightShapeParameter", "hybridBlend", "rotationReach"};
     k.read = &HybridMethod::readKeywords;
     return k;
 }
@@ -107,9 +150,46 @@ std::string rbfq::HybridMethod::type() const
 }
 
 
+double rbfq::HybridMethod::bodyBend
+(
+    const std::vector<RigidMotion>& motions
+) const
+{
+    double angle = 0;
+    for (std::size_t j = 0; j < bodyIndex_.size(); ++j)
+    {
+        if (bodyIndex_[j] >= 0)
+        {
+            // The angle of the rotation between the body's first centre and
+            // this one: 2 atan2(|vec|, |w|) keeps full precision near 0
+            const Eigen::Quaterniond r
+            (
+                motions[bodyFirst_[bodyIndex_[j]]].rotation.conjugate()
+               *motions[j].rotation
+            );
+            angle = std::max
+            (
+                angle,
+                2*std::atan2(r.vec().norm(), std::abs(r.w()))
+            );
+        }
+    }
+    const double m = std::min(angle/RotationTaper::fullMismatch, 1.0);
+    return m < 1e-9 ? 0 : m;
+}
+
+
 std::string rbfq::HybridMethod::description() const
 {
-    return ", weight " + settings_.weight + ", blend " + settings_.hybridBlend;
+    std::ostringstream reach;
+    reach.precision(3);
+    if (!reachShare_.empty())
+    {
+        reach << ", rotation reach " << reach_ << " where a body bends";
+    }
+    return
+        ", weight " + settings_.weight + ", blend " + settings_.hybridBlend
+      + reach.str();
 }
 
 
@@ -151,7 +231,20 @@ void rbfq::HybridMethod::solve
     interpolator_->evaluateAtPoints(rbfDisplacement_);
     timings.evaluate = watch.lap();
 
-    blend_->apply(centreMotions, rbfDisplacement_, displacement);
+    bend_ = reachShare_.empty() ? 0 : bodyBend(centreMotions);
+    if (bend_ > 0)
+    {
+        factor_.resize(reachShare_.size());
+        for (std::size_t i = 0; i < reachShare_.size(); ++i)
+        {
+            factor_[i] = 1 - (1 - reachShare_[i])*bend_;
+        }
+        blend_->apply(centreMotions, rbfDisplacement_, displacement, factor_);
+    }
+    else
+    {
+        blend_->apply(centreMotions, rbfDisplacement_, displacement);
+    }
     timings.blend = watch.lap();
 }
 

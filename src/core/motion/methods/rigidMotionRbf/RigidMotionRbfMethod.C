@@ -133,31 +133,7 @@ void rbfq::RigidMotionRbfMethod::readKeywords
             "rotationTaper must be >= 0 (a length; 0: no taper)"
         );
     }
-    s.rotationReach = source.getScalar("rotationReach", -1);
-    if
-    (
-        source.found("rotationReach")
-     && !(s.rotationReach >= 0 && s.rotationReach < 1e300)
-    )
-    {
-        throw InputError
-        (
-            "rotationReach",
-            "rotationReach must be >= 0 and finite (a length; 0: the"
-            " rotations reach everywhere)"
-        );
-    }
-}
-
-
-double rbfq::RigidMotionRbfMethod::reachShare(double D, double reach)
-{
-    if (reach <= 0 || D <= reach)
-    {
-        return 1;
-    }
-    const double x = (D - reach)/(2*reach);
-    return x >= 1 ? 0 : 1 - x*x*(3 - 2*x);
+    readRotationReach(source, s);
 }
 
 

@@ -174,10 +174,6 @@ public:
     //  domain, is then reproduced exactly)
     static MethodKeywords keywords();
 
-    //- The share of the rigid motion at distance D from the moving
-    //  centres: 1 up to reach, smoothly (C1) down to 0 at 3 reach
-    static double reachShare(double D, double reach);
-
     virtual std::string type() const;
 
     //- ", rotation taper L (N centres near another body)"
