@@ -15,10 +15,11 @@
 #     and turned by the tip slope;
 #   - a method name the library does not know: Allrun passes it on, and the
 #     solver's own error names it and the methods there are;
-#   - rigidMotionRbf on the same mesh: the flag where the formula puts it,
-#     checkMesh clean; its rotationReach acts on a body that bends (the
+#   - rigidMotionRbf and hybrid on the same mesh: the flag where the
+#     formula puts it; their rotationReach acts on a body that bends (the
 #     points differ from a run with rotationReach 0); on 2 processors the
-#     points equal the serial run's to 1e-12 of the flag's length.  (The
+#     points equal the serial run's to 1e-12 of the flag's length;
+#     rigidMotionRbf's checkMesh clean.  (The
 #     parallel run starts in processor0 with -case ..: OpenFOAM v1912's
 #     timeVaryingMappedFixedValue point condition reads its data from
 #     ../constant relative to the working directory.)
@@ -151,9 +152,9 @@ else
     fail "-method noSuchMethod: no solver error naming it (see $bad/log.Allrun)"
 fi
 
-# rigidMotionRbf: its rotationReach acts on a bending body; parallel
-# flagCase name [rotationReach]: a copy of the rbf case's mesh, method
-# rigidMotionRbf, run to step $steps
+# rigidMotionRbf and hybrid: their rotationReach acts on a bending body;
+# parallel.  flagCase name method [rotationReach]: a copy of the rbf
+# case's mesh with this method, run to step $steps
 flagCase()
 {
     local dir
@@ -162,58 +163,76 @@ flagCase()
         && cp "$rbf/log.checkMesh" "$dir/" || return 1
     (
         cd "$dir" || exit 1
-        foamDictionary -entry rbfQuaternionCoeffs/method -set rigidMotionRbf \
+        foamDictionary -entry rbfQuaternionCoeffs/method -set "$2" \
             constant/dynamicMeshDict > /dev/null &&
-        if [ -n "${2:-}" ]
+        if [ -n "${3:-}" ]
         then
-            foamDictionary -entry rbfQuaternionCoeffs/rotationReach -add "$2" \
+            foamDictionary -entry rbfQuaternionCoeffs/rotationReach -add "$3" \
                 constant/dynamicMeshDict > /dev/null
         fi &&
         ./Allrun -noMesh -steps "$steps" > log.Allrun 2>&1
     ) || return 1
     echo "$dir"
 }
-rigid="$(flagCase bendingFlagRigid)" && rigid0="$(flagCase bendingFlagRigidNoReach 0)" \
-    && pass "rigidMotionRbf with and without rotationReach: $steps steps" \
-    || fail "rigidMotionRbf runs (see $RBFQ_TEST_DIR/bendingFlagRigid*/log.Allrun)"
-grep -q "method rigidMotionRbf.*rotation reach" "$rigid/log.moveDynamicMesh" 2> /dev/null \
-    && pass "rigidMotionRbf set-up line names its rotation reach" \
-    || fail "rigidMotionRbf set-up line lacks the rotation reach"
 
-# 2 processors (simple decomposition), from processor0 (see above)
-par="$RBFQ_TEST_DIR/bendingFlagRigidParallel"
-rm -rf "$par" && cp -r "$rigid" "$par" && rm -rf "$par/$steps"
-cat > "$par/system/decomposeParDict" <<'DICT'
+# parallelCase serialDir name: the serial case run again on 2 processors
+# (simple decomposition), from processor0 (see above); prints the dir
+parallelCase()
+{
+    local par="$RBFQ_TEST_DIR/$2"
+    rm -rf "$par" && cp -r "$1" "$par" && rm -rf "${par:?}/$steps"
+    cat > "$par/system/decomposeParDict" <<'DICT'
 FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
 numberOfSubdomains 2;
 method simple;
 coeffs { n (2 1 1); }
 DICT
-foamDictionary -entry endTime -set "$steps" "$par/system/controlDict" > /dev/null 2>&1
-foamDictionary -entry rbfQuaternionCoeffs/method -set rigidMotionRbf \
-    "$par/constant/dynamicMeshDict" > /dev/null 2>&1
+    foamDictionary -entry endTime -set "$steps" "$par/system/controlDict" \
+        > /dev/null 2>&1
+    (cd "$par" && decomposePar > log.decomposePar 2>&1) \
+        && (cd "$par/processor0" && mpirun -np 2 --oversubscribe \
+            moveDynamicMesh -parallel -case .. > ../log.moveParallel 2>&1) \
+        && (cd "$par" && reconstructPar -time "$steps" > log.reconstructPar 2>&1) \
+        && echo "$par"
+}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-if (cd "$par" && decomposePar > log.decomposePar 2>&1) \
-    && (cd "$par/processor0" && mpirun -np 2 --oversubscribe moveDynamicMesh \
-        -parallel -case .. > ../log.moveParallel 2>&1) \
-    && (cd "$par" && reconstructPar -time "$steps" > log.reconstructPar 2>&1)
-then
-    pass "rigidMotionRbf on 2 processors: $steps steps"
-else
-    fail "rigidMotionRbf on 2 processors (see $par/log.moveParallel)"
-fi
 
-if PYTHONPATH="$RBFQ_TOP/tests/integration:$rigid" /usr/bin/python3 - \
-    "$rigid" "$rigid0" "$par" "$steps" <<'PYEOF'
+for method in rigidMotionRbf hybrid
+do
+    if one="$(flagCase "bendingFlag-$method" "$method")" &&
+        none="$(flagCase "bendingFlag-$method-noReach" "$method" 0)"
+    then
+        pass "$method with and without rotationReach: $steps steps"
+    else
+        fail "$method runs (see $RBFQ_TEST_DIR/bendingFlag-$method*/log.Allrun)"
+        continue
+    fi
+    [ "$method" = rigidMotionRbf ] && rigid="$one"
+    grep -q "method $method.*rotation reach" "$one/log.moveDynamicMesh" \
+        2> /dev/null \
+        && pass "$method set-up line names its rotation reach" \
+        || fail "$method set-up line lacks the rotation reach"
+    if par="$(parallelCase "$one" "bendingFlag-$method-parallel")"
+    then
+        pass "$method on 2 processors: $steps steps"
+    else
+        fail "$method on 2 processors (see" \
+            "$RBFQ_TEST_DIR/bendingFlag-$method-parallel/log.moveParallel)"
+        continue
+    fi
+
+    if PYTHONPATH="$RBFQ_TOP/tests/integration:$one" /usr/bin/python3 - \
+        "$one" "$none" "$par" "$steps" "$method" <<'PYEOF'
 import sys
 from foamPoints import read_points, patch_points, max_difference
 import flagMotion
 
-rigid, rigid0, par, steps = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
-p0 = read_points(rigid + '/constant/polyMesh/points')
+one, none, par, steps, method = sys.argv[1:6]
+steps = int(steps)
+p0 = read_points(one + '/constant/polyMesh/points')
 at = lambda c: read_points('%s/%d/polyMesh/points' % (c, steps))
-p, q, r = at(rigid), at(rigid0), at(par)
-flag = patch_points(rigid, 'flag')
+p, q, r = at(one), at(none), at(par)
+flag = patch_points(one, 'flag')
 frame = flagMotion.Frame([p0[i] for i in flag])
 bending = flagMotion.Bending(frame.length, steps * 0.005)
 err = 0
@@ -222,16 +241,17 @@ for i in flag:
     err = max(err, abs(p0[i][0] + d[0] - p[i][0]), abs(p0[i][1] + d[1] - p[i][1]))
 reach = max_difference(p, q)
 parallel = max_difference(p, r)
-print('  flag error %.2e; rotationReach changes points by up to %.2e;'
-      ' 2 processors against serial %.2e' % (err, reach, parallel))
+print('  %s: flag error %.2e; rotationReach changes points by up to %.2e;'
+      ' 2 processors against serial %.2e' % (method, err, reach, parallel))
 sys.exit(0 if err < 1e-12*frame.length and reach > 1e-5
          and parallel < 1e-12*frame.length else 1)
 PYEOF
-then
-    pass "rigidMotionRbf: flag on the formula, rotationReach acts, parallel = serial"
-else
-    fail "rigidMotionRbf: flag, rotationReach or parallel"
-fi
+    then
+        pass "$method: flag on the formula, rotationReach acts, parallel = serial"
+    else
+        fail "$method: flag, rotationReach or parallel"
+    fi
+done
 log="$rigid/log.checkMesh.latestTime"
 grep -q "^Time = $steps\$" "$log" 2> /dev/null \
     && ! grep -qE '\*\*\*(Zero or negative cell volume|Error in face pyramids)' "$log" \
