@@ -255,4 +255,33 @@ double rbfq::MotionMethod::reachShare(double D, double reach)
 }
 
 
+int rbfq::MotionMethod::numberBodies
+(
+    const std::vector<int>& centreBodies,
+    std::vector<int>& index,
+    std::vector<int>& first
+)
+{
+    std::vector<int> labels;
+    index.assign(centreBodies.size(), -1);
+    first.clear();
+    for (std::size_t j = 0; j < centreBodies.size(); ++j)
+    {
+        const int label = centreBodies[j];
+        if (label < 0)
+        {
+            continue;
+        }
+        const auto found = std::find(labels.begin(), labels.end(), label);
+        index[j] = static_cast<int>(found - labels.begin());
+        if (found == labels.end())
+        {
+            labels.push_back(label);
+            first.push_back(static_cast<int>(j));
+        }
+    }
+    return static_cast<int>(labels.size());
+}
+
+
 // ************************************************************************* //

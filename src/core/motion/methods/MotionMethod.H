@@ -315,6 +315,16 @@ public:
     //  to reach, smoothly (C1) down to 0 at 3 reach (reach <= 0: 1)
     static double reachShare(double D, double reach);
 
+    //- The moving bodies of centreBodies (labels >= 0) numbered 0, 1, ...
+    //  in order of appearance: index[j] centre j's number (-1: static),
+    //  first[b] body b's first centre.  Returns the number of bodies.
+    static int numberBodies
+    (
+        const std::vector<int>& centreBodies,
+        std::vector<int>& index,
+        std::vector<int>& first
+    );
+
 
     //- Destructor
     virtual ~MotionMethod();

@@ -96,24 +96,7 @@ rbfq::HybridMethod::HybridMethod(const MethodContext& context)
         return;
     }
     // Each moving centre's body, numbered 0, 1, ... in order of appearance
-    std::vector<int> labels;
-    bodyIndex_.assign(context.centreBodies.size(), -1);
-    for (std::size_t j = 0; j < context.centreBodies.size(); ++j)
-    {
-        const int label = context.centreBodies[j];
-        if (label < 0)
-        {
-            continue;
-        }
-        const auto found = std::find(labels.begin(), labels.end(), label);
-        bodyIndex_[j] = static_cast<int>(found - labels.begin());
-        if (found == labels.end())
-        {
-            labels.push_back(label);
-            bodyFirst_.push_back(static_cast<int>(j));
-        }
-    }
-    if (labels.empty())
+    if (numberBodies(context.centreBodies, bodyIndex_, bodyFirst_) == 0)
     {
         bodyIndex_.clear();
         return;

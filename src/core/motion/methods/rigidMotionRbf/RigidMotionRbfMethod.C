@@ -62,33 +62,23 @@ rbfq::RigidMotionRbfMethod::RigidMotionRbfMethod(const MethodContext& context)
     {
         return;
     }
-    // The moving centres (body labels >= 0)
-    std::vector<int> moving;
-    for (std::size_t j = 0; j < context.centreBodies.size(); ++j)
+    // Each moving centre's body, numbered 0, 1, ... in order of appearance
+    std::vector<int> first;
+    nMovingBodies_ = numberBodies(context.centreBodies, bodyIndex_, first);
+    if (nMovingBodies_ == 0)
     {
-        if (context.centreBodies[j] >= 0)
+        bodyIndex_.clear();
+        return;
+    }
+    // The moving centres
+    std::vector<int> moving;
+    for (std::size_t j = 0; j < bodyIndex_.size(); ++j)
+    {
+        if (bodyIndex_[j] >= 0)
         {
             moving.push_back(static_cast<int>(j));
         }
     }
-    if (moving.empty())
-    {
-        return;
-    }
-    // Each moving centre's body, numbered 0, 1, ... in order of appearance
-    std::vector<int> labels;
-    bodyIndex_.assign(context.centreBodies.size(), -1);
-    for (const int j : moving)
-    {
-        const int label = context.centreBodies[j];
-        const auto found = std::find(labels.begin(), labels.end(), label);
-        bodyIndex_[j] = static_cast<int>(found - labels.begin());
-        if (found == labels.end())
-        {
-            labels.push_back(label);
-        }
-    }
-    nMovingBodies_ = static_cast<int>(labels.size());
     PointArray at(moving.size(), 3);
     for (std::size_t k = 0; k < moving.size(); ++k)
     {
