@@ -88,7 +88,6 @@ rbfq::HybridMethod::HybridMethod(const MethodContext& context)
     reachShare_(),
     bodyIndex_(),
     bodyFirst_(),
-    bend_(0),
     factor_()
 {
     if (reach_ <= 0 || context.centreBodies.empty())
@@ -214,13 +213,13 @@ void rbfq::HybridMethod::solve
     interpolator_->evaluateAtPoints(rbfDisplacement_);
     timings.evaluate = watch.lap();
 
-    bend_ = reachShare_.empty() ? 0 : bodyBend(centreMotions);
-    if (bend_ > 0)
+    const double bend = reachShare_.empty() ? 0 : bodyBend(centreMotions);
+    if (bend > 0)
     {
         factor_.resize(reachShare_.size());
         for (std::size_t i = 0; i < reachShare_.size(); ++i)
         {
-            factor_[i] = 1 - (1 - reachShare_[i])*bend_;
+            factor_[i] = 1 - (1 - reachShare_[i])*bend;
         }
         blend_->apply(centreMotions, rbfDisplacement_, displacement, factor_);
     }

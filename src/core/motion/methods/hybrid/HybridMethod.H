@@ -75,10 +75,6 @@ class HybridMethod
         //- Per moving body: the centre its rotations are measured against
         std::vector<int> bodyFirst_;
 
-        //- How far a moving body's rotations disagree along it at the last
-        //  step, in [0, 1] (1: by a degree or more)
-        double bend_;
-
         //- Scratch: the weight factor of every point
         std::vector<double> factor_;
 
